@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(bfsi VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BFSI_WERROR "Treat warnings as errors" OFF)
+option(BFSI_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(BFSI_BUILD_TESTS "Build the tests" ON)
+option(BFSI_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+include(cmake/BfsiTargets.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+add_library(bfsi_gmsh INTERFACE)
+target_include_directories(bfsi_gmsh SYSTEM INTERFACE ${GMSH_INCLUDE_DIR})
+target_link_libraries(bfsi_gmsh INTERFACE ${GMSH_LIBRARY})
+find_package(Threads REQUIRED)
+
+if(BFSI_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+# Libraries in dependency order: a folder may use only the folders listed before it
+# (core <- io <- mesh <- structure <- body <- fluid <- coupling <- sim <- doe <- report <- cli).
+# tests/architecture/check_layers.cmake enforces the order on #include lines.
+foreach(layer IN LISTS BFSI_LAYERS)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
+    add_subdirectory(src/${layer})
+  endif()
+endforeach()
+
+if(BFSI_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+if(BFSI_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,7 @@
+# Micro benchmarks (Google Benchmark): one executable per part, run by scripts/bench.sh.
+file(GLOB bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source IN LISTS bench_sources)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE bfsi_options bfsi_cli benchmark::benchmark)
+endforeach()

@@ -1,0 +1,3 @@
+bfsi_add_library(core
+  SOURCES log.cpp progress.cpp strings.cpp
+  DEPS Eigen3::Eigen fmt::fmt spdlog::spdlog Threads::Threads)

@@ -1,0 +1,27 @@
+// Small string utilities shared by the case-file reader and the CLI.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace bfsi::core {
+
+/// Levenshtein distance between two strings (insert, delete, substitute cost 1).
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
+/// The candidate closest to `word` if it is close enough to be a likely typo, else nothing.
+std::optional<std::string> closest_match(std::string_view word, std::span<const std::string> candidates);
+
+/// Splits on a single character; empty fields are kept.
+std::vector<std::string> split(std::string_view text, char separator);
+
+/// Removes leading and trailing white space.
+std::string trim(std::string_view text);
+
+/// Formats a double with the shortest representation that reads back exactly.
+std::string format_number(double value);
+
+}  // namespace bfsi::core

@@ -1,0 +1,13 @@
+# One library for the fluid models; each model folder lists its sources in sources.cmake.
+set(BFSI_FLUID_SOURCES "")
+foreach(model quasi_steady fv)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${model}/sources.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${model}/sources.cmake)
+  endif()
+endforeach()
+if(BFSI_FLUID_SOURCES)
+  bfsi_add_library(fluid SOURCES ${BFSI_FLUID_SOURCES} DEPS bfsi_body)
+  if(TARGET bfsi_mesh)
+    target_link_libraries(bfsi_fluid PUBLIC bfsi_mesh)
+  endif()
+endif()
