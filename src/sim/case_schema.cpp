@@ -1,6 +1,8 @@
 // The schema of a simulation case file, composed from the keys each part of bfsi declares.
 #include "sim/case_schema.hpp"
 
+#include "sim/scenario.hpp"
+
 namespace bfsi::sim {
 
 io::Schema case_schema() {
@@ -8,6 +10,12 @@ io::Schema case_schema() {
   schema.section("case", "What the case is: its name and a description for reports.");
   schema.add_string("case.name", "").doc("Name of the case in reports; empty: the case file's name");
   schema.add_string("case.description", "").doc("One-line description of the case");
+  std::vector<std::string> names;
+  for (const auto& scenario : scenarios()) names.push_back(scenario.name);
+  if (!names.empty()) {
+    schema.add_string("case.scenario", names.front()).choices(names).doc("Kind of simulation `bfsi run` performs");
+  }
+  // Each part declares its own sections next to the code that reads them.
   return schema;
 }
 

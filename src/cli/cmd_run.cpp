@@ -1,0 +1,61 @@
+// bfsi run CASE: one simulation, into its run folder (case.resolved.toml, log.txt, history.csv,
+// summary.json, plots/). A failed run still leaves its summary with the diagnosis.
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "io/files.hpp"
+#include "io/run_folder.hpp"
+#include "sim/case_schema.hpp"
+#include "sim/scenario.hpp"
+#include "version.hpp"
+
+namespace bfsi::cli {
+
+int run_case(const std::string& file, const std::vector<std::string>& overrides, const std::string& out) {
+  const io::Case config = sim::case_schema().load_file(file, overrides);
+  if (!config.contains("case.scenario")) throw core::InputError(file + ": this build of bfsi has no scenario to run");
+  const sim::Scenario& scenario = sim::find_scenario(config.string("case.scenario"));
+  const io::RunFolder folder(io::default_run_folder(file, out), config);
+  auto log = core::logger("run");
+  log->info("{}: scenario {} -> {}", file, scenario.name, folder.root().string());
+
+  nlohmann::json summary;
+  summary["case"] = config.string("case.name").empty() ? std::filesystem::path(file).stem().string()
+                                                       : config.string("case.name");
+  summary["scenario"] = scenario.name;
+  summary["bfsi_version"] = bfsi::kVersion;
+  const auto start = std::chrono::steady_clock::now();
+  const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  try {
+    summary["responses"] = scenario.run(config, folder);
+    summary["status"] = "ok";
+  } catch (const std::exception& e) {
+    summary["status"] = "failed";
+    summary["error"] = e.what();
+    summary["wall_time_s"] = wall();
+    io::write_json(folder.file("summary.json"), summary);
+    log->error("{}", e.what());
+    throw;
+  }
+  summary["wall_time_s"] = wall();
+  io::write_json(folder.file("summary.json"), summary);
+  log->info("done in {:.3f} s: {}", wall(), folder.file("summary.json").string());
+  return 0;
+}
+
+void add_run_command(CLI::App& app, Globals& globals, Action& action) {
+  auto* command = app.add_subcommand("run", "Run one simulation case into its run folder (out/<case>/ or --out)");
+  auto file = std::make_shared<std::string>();
+  command->add_option("CASE", *file, "Case file (TOML)")->required();
+  command->add_option("--set", globals.overrides, "Override a key: --set strip.length=0.5 (repeatable)");
+  command->add_option("--out", globals.out, "Run folder (default out/<case file name>)");
+  command->callback([&globals, &action, file] {
+    action = [&globals, file] { return run_case(*file, globals.overrides, globals.out); };
+  });
+}
+
+}  // namespace bfsi::cli
