@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds bfsi (release, warnings as errors), runs the unit and
+# verification tests, then one sanitizer pass (debug, AddressSanitizer + UBSan) over the unit tests.
+# Usage: scripts/test.sh [--no-sanitize]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="${BFSI_JOBS:-$(nproc)}"
+
+bash scripts/install-deps.sh
+
+echo "== release build"
+cmake --preset release
+cmake --build --preset release -j "$jobs"
+echo "== unit and verification tests (release)"
+ctest --preset release -j "$jobs"
+
+if [ "${1:-}" != "--no-sanitize" ]; then
+  echo "== sanitizer build (debug, ASan + UBSan)"
+  cmake --preset debug
+  cmake --build --preset debug -j "$jobs"
+  echo "== unit tests under the sanitizers"
+  ctest --preset debug -j "$jobs"
+fi
+echo "== all tests passed"
