@@ -1,6 +1,7 @@
 // Unstructured mixed-element mesh: face matching, patch ordering and finite-volume metrics.
 #include "mesh/mesh.hpp"
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include <algorithm>

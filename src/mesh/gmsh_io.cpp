@@ -1,0 +1,444 @@
+// Mesh generation and import through Gmsh's C++ API.
+#include "mesh/gmsh_io.hpp"
+
+#include <fmt/format.h>
+#include <gmsh.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <random>
+#include <set>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+
+namespace bfsi::mesh {
+
+namespace {
+
+/// Gmsh keeps one model per process: a session serialises its use and finalizes on exit.
+class GmshSession {
+public:
+  GmshSession() : lock_(mutex()) {
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 2);
+    gmsh::model::add("bfsi");
+  }
+  ~GmshSession() { gmsh::finalize(); }
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+
+private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+};
+
+std::string last_gmsh_error() {
+  std::string error;
+  try {
+    gmsh::logger::getLastError(error);
+  } catch (...) {
+  }
+  return error.empty() ? std::string("unknown Gmsh error") : error;
+}
+
+/// Runs a Gmsh call sequence and turns its failures into bfsi errors.
+template <class F>
+void gmsh_call(const std::string& what, F&& f) {
+  try {
+    f();
+  } catch (const core::InputError&) {
+    throw;
+  } catch (const core::RuntimeError&) {
+    throw;
+  } catch (...) {
+    throw core::RuntimeError(fmt::format("Gmsh failed to {}: {}", what, last_gmsh_error()));
+  }
+}
+
+/// Sets an option that changed name between Gmsh versions: the first name that Gmsh accepts wins.
+void set_option(std::initializer_list<const char*> names, double value) {
+  for (const char* name : names) {
+    try {
+      gmsh::option::setNumber(name, value);
+      return;
+    } catch (...) {
+    }
+  }
+}
+
+void set_field_numbers(int field, std::initializer_list<const char*> names, const std::vector<double>& values) {
+  for (const char* name : names) {
+    try {
+      gmsh::model::mesh::field::setNumbers(field, name, values);
+      return;
+    } catch (...) {
+    }
+  }
+  throw core::RuntimeError(fmt::format("Gmsh field option {} is not known to this Gmsh", *names.begin()));
+}
+
+void set_field_number(int field, std::initializer_list<const char*> names, double value) {
+  for (const char* name : names) {
+    try {
+      gmsh::model::mesh::field::setNumber(field, name, value);
+      return;
+    } catch (...) {
+    }
+  }
+  throw core::RuntimeError(fmt::format("Gmsh field option {} is not known to this Gmsh", *names.begin()));
+}
+
+bool cell_type_of(int gmsh_type, CellType& type) {
+  switch (gmsh_type) {
+    case 2: type = CellType::triangle; return true;
+    case 3: type = CellType::quadrilateral; return true;
+    case 4: type = CellType::tetrahedron; return true;
+    case 5: type = CellType::hexahedron; return true;
+    case 6: type = CellType::prism; return true;
+    case 7: type = CellType::pyramid; return true;
+    default: return false;
+  }
+}
+
+int nodes_of_gmsh_type(int gmsh_type) {
+  switch (gmsh_type) {
+    case 1: return 2;
+    case 2: return 3;
+    case 3: return 4;
+    case 4: return 4;
+    case 5: return 8;
+    case 6: return 6;
+    case 7: return 5;
+    default: return -1;
+  }
+}
+
+/// Copies the current Gmsh model's mesh into MeshData; `source` names it in errors.
+MeshData extract_model(const std::string& source) {
+  std::vector<std::size_t> node_tags;
+  std::vector<double> coords, parametric;
+  gmsh::model::mesh::getNodes(node_tags, coords, parametric, -1, -1, false, false);
+  BFSI_REQUIRE(!node_tags.empty(), core::InputError(fmt::format("{}: the mesh has no nodes", source)));
+
+  int dim = 0;
+  std::vector<int> types;
+  std::vector<std::vector<std::size_t>> element_tags, element_nodes;
+  for (int d = 3; d >= 2 && dim == 0; --d) {
+    gmsh::model::mesh::getElements(types, element_tags, element_nodes, d, -1);
+    for (const auto& tags : element_tags) {
+      if (!tags.empty()) dim = d;
+    }
+  }
+  BFSI_REQUIRE(dim > 0, core::InputError(fmt::format("{}: no 2D or 3D elements", source)));
+
+  std::size_t max_tag = 0;
+  for (std::size_t t : node_tags) max_tag = std::max(max_tag, t);
+  std::vector<Index> index_of(max_tag + 1, -1);
+  MeshData data;
+  data.dim = dim;
+  auto node_index = [&](std::size_t tag) {
+    BFSI_REQUIRE(tag <= max_tag && tag > 0, core::InputError(fmt::format("{}: element refers to node {}", source, tag)));
+    Index& idx = index_of[tag];
+    if (idx < 0) {
+      // Node tags are not positions: find the coordinates of this tag.
+      idx = static_cast<Index>(data.nodes.size());
+      data.nodes.emplace_back(Vector3::Zero());
+    }
+    return idx;
+  };
+  std::vector<std::size_t> position_of(max_tag + 1, 0);
+  for (std::size_t k = 0; k < node_tags.size(); ++k) position_of[node_tags[k]] = k;
+
+  std::vector<Index> local;
+  for (std::size_t t = 0; t < types.size(); ++t) {
+    CellType type{};
+    if (!cell_type_of(types[t], type)) {
+      BFSI_REQUIRE(element_tags[t].empty(),
+                   core::InputError(fmt::format("{}: element type {} is not supported (linear elements only)", source,
+                                                types[t])));
+      continue;
+    }
+    const auto nn = static_cast<std::size_t>(n_nodes(type));
+    for (std::size_t e = 0; e < element_tags[t].size(); ++e) {
+      local.clear();
+      for (std::size_t k = 0; k < nn; ++k) local.push_back(node_index(element_nodes[t][e * nn + k]));
+      data.add_cell(type, local);
+    }
+  }
+
+  gmsh::vectorpair groups;
+  gmsh::model::getPhysicalGroups(groups, dim - 1);
+  for (const auto& [gdim, gtag] : groups) {
+    std::string name;
+    gmsh::model::getPhysicalName(gdim, gtag, name);
+    if (name.empty()) name = fmt::format("patch_{}", gtag);
+    const Index patch = data.patch_id(name);
+    std::vector<int> entities;
+    gmsh::model::getEntitiesForPhysicalGroup(gdim, gtag, entities);
+    for (int entity : entities) {
+      std::vector<int> btypes;
+      std::vector<std::vector<std::size_t>> btags, bnodes;
+      gmsh::model::mesh::getElements(btypes, btags, bnodes, gdim, entity);
+      for (std::size_t t = 0; t < btypes.size(); ++t) {
+        const int nn = nodes_of_gmsh_type(btypes[t]);
+        if (nn < 0) continue;
+        for (std::size_t e = 0; e < btags[t].size(); ++e) {
+          local.clear();
+          bool known = true;
+          for (int k = 0; k < nn; ++k) {
+            const std::size_t tag = bnodes[t][e * static_cast<std::size_t>(nn) + static_cast<std::size_t>(k)];
+            if (tag > max_tag || index_of[tag] < 0) known = false;
+            else local.push_back(index_of[tag]);
+          }
+          if (known) data.add_boundary_face(patch, local);
+        }
+      }
+    }
+  }
+
+  for (std::size_t tag = 1; tag <= max_tag; ++tag) {
+    const Index idx = index_of[tag];
+    if (idx < 0) continue;
+    const std::size_t k = position_of[tag];
+    data.nodes[static_cast<std::size_t>(idx)] = Vector3(coords[3 * k], coords[3 * k + 1], coords[3 * k + 2]);
+  }
+  if (dim == 2) {
+    for (Vector3& x : data.nodes) {
+      BFSI_REQUIRE(std::abs(x.z() - data.nodes.front().z()) < 1e-12 * (1.0 + std::abs(x.x()) + std::abs(x.y())),
+                   core::InputError(fmt::format("{}: a 2D mesh must lie in a plane z = const", source)));
+      x.z() = 0.0;
+    }
+  }
+  return data;
+}
+
+void write_model(const std::filesystem::path& write_to) {
+  if (write_to.empty()) return;
+  std::error_code ec;
+  if (write_to.has_parent_path()) std::filesystem::create_directories(write_to.parent_path(), ec);
+  if (write_to.extension() == ".msh") gmsh::option::setNumber("Mesh.MshFileVersion", 2.2);
+  gmsh_call("write " + write_to.string(), [&] { gmsh::write(write_to.string()); });
+}
+
+int physical(int dim, const std::vector<int>& tags, const std::string& name) {
+  const int tag = gmsh::model::addPhysicalGroup(dim, tags);
+  gmsh::model::setPhysicalName(dim, tag, name);
+  return tag;
+}
+
+}  // namespace
+
+MeshData read_msh(const std::filesystem::path& file) {
+  BFSI_REQUIRE(std::filesystem::exists(file), core::InputError(fmt::format("{}: mesh file not found", file.string())));
+  GmshSession session;
+  MeshData data;
+  try {
+    gmsh::open(file.string());
+  } catch (...) {
+    throw core::InputError(fmt::format("{}: Gmsh cannot read it: {}", file.string(), last_gmsh_error()));
+  }
+  gmsh_call("read " + file.string(), [&] { data = extract_model(file.string()); });
+  return data;
+}
+
+MeshData generate_box(const BoxSpec& spec, const std::filesystem::path& write_to) {
+  BFSI_REQUIRE(spec.dim == 2 || spec.dim == 3, core::InputError(fmt::format("box: dim {} is not 2 or 3", spec.dim)));
+  BFSI_REQUIRE(dimension(spec.type) == spec.dim,
+               core::InputError(fmt::format("box: a {} is not a {}D cell", to_string(spec.type), spec.dim)));
+  BFSI_REQUIRE(spec.type != CellType::pyramid, core::InputError("box: pyramids are not generated; use a .msh file"));
+  for (int k = 0; k < spec.dim; ++k) {
+    BFSI_REQUIRE(spec.cells[static_cast<std::size_t>(k)] >= 1 && spec.length[k] > 0.0,
+                 core::InputError("box: every direction needs at least one cell and a positive length"));
+  }
+  GmshSession session;
+  MeshData data;
+  gmsh_call("generate the box", [&] {
+    namespace geo = gmsh::model::geo;
+    const Vector3 o = spec.origin;
+    const Vector3 l = spec.length;
+    const int p1 = geo::addPoint(o.x(), o.y(), o.z());
+    const int p2 = geo::addPoint(o.x() + l.x(), o.y(), o.z());
+    const int p3 = geo::addPoint(o.x() + l.x(), o.y() + l.y(), o.z());
+    const int p4 = geo::addPoint(o.x(), o.y() + l.y(), o.z());
+    const int l1 = geo::addLine(p1, p2), l2 = geo::addLine(p2, p3), l3 = geo::addLine(p3, p4), l4 = geo::addLine(p4, p1);
+    const int loop = geo::addCurveLoop({l1, l2, l3, l4});
+    const int surface = geo::addPlaneSurface({loop});
+    geo::mesh::setTransfiniteCurve(l1, spec.cells[0] + 1);
+    geo::mesh::setTransfiniteCurve(l3, spec.cells[0] + 1);
+    geo::mesh::setTransfiniteCurve(l2, spec.cells[1] + 1);
+    geo::mesh::setTransfiniteCurve(l4, spec.cells[1] + 1);
+    geo::mesh::setTransfiniteSurface(surface, "Left", {p1, p2, p3, p4});
+    const bool quads = spec.type == CellType::quadrilateral || spec.type == CellType::hexahedron;
+    if (quads) geo::mesh::setRecombine(2, surface);
+    if (spec.dim == 2) {
+      geo::synchronize();
+      physical(1, {l4}, "xmin");
+      physical(1, {l2}, "xmax");
+      physical(1, {l1}, "ymin");
+      physical(1, {l3}, "ymax");
+      physical(2, {surface}, "fluid");
+      gmsh::model::mesh::generate(2);
+    } else {
+      gmsh::vectorpair out;
+      const bool recombine = spec.type != CellType::tetrahedron;
+      geo::extrude({{2, surface}}, 0, 0, l.z(), out, {spec.cells[2]}, {}, recombine);
+      geo::synchronize();
+      physical(2, {surface}, "zmin");
+      physical(2, {out[0].second}, "zmax");
+      physical(2, {out[2].second}, "ymin");
+      physical(2, {out[3].second}, "xmax");
+      physical(2, {out[4].second}, "ymax");
+      physical(2, {out[5].second}, "xmin");
+      physical(3, {out[1].second}, "fluid");
+      gmsh::model::mesh::generate(3);
+    }
+    data = extract_model("box");
+    write_model(write_to);
+  });
+  return data;
+}
+
+MeshData generate_channel_cylinder(const ChannelCylinderSpec& spec, const std::filesystem::path& write_to) {
+  BFSI_REQUIRE(spec.radius > 0 && spec.centre_x - spec.radius > 0 && spec.centre_x + spec.radius < spec.length &&
+                   spec.centre_y - spec.radius > 0 && spec.centre_y + spec.radius < spec.height,
+               core::InputError("channel_cylinder: the cylinder must lie inside the channel"));
+  GmshSession session;
+  MeshData data;
+  gmsh_call("generate the channel with a cylinder", [&] {
+    namespace geo = gmsh::model::geo;
+    const double h = spec.size, hc = spec.cylinder_size;
+    const int p1 = geo::addPoint(0, 0, 0, h), p2 = geo::addPoint(spec.length, 0, 0, h);
+    const int p3 = geo::addPoint(spec.length, spec.height, 0, h), p4 = geo::addPoint(0, spec.height, 0, h);
+    const int bottom = geo::addLine(p1, p2), outlet = geo::addLine(p2, p3), top = geo::addLine(p3, p4),
+              inlet = geo::addLine(p4, p1);
+    const double cx = spec.centre_x, cy = spec.centre_y, r = spec.radius;
+    const int c = geo::addPoint(cx, cy, 0, hc);
+    const int q1 = geo::addPoint(cx + r, cy, 0, hc), q2 = geo::addPoint(cx, cy + r, 0, hc);
+    const int q3 = geo::addPoint(cx - r, cy, 0, hc), q4 = geo::addPoint(cx, cy - r, 0, hc);
+    const int a1 = geo::addCircleArc(q1, c, q2), a2 = geo::addCircleArc(q2, c, q3), a3 = geo::addCircleArc(q3, c, q4),
+              a4 = geo::addCircleArc(q4, c, q1);
+    const int outer = geo::addCurveLoop({bottom, outlet, top, inlet});
+    const int inner = geo::addCurveLoop({a1, a2, a3, a4});
+    const int surface = geo::addPlaneSurface({outer, inner});
+    gmsh::option::setNumber("Mesh.Algorithm", 6);
+    if (spec.dim == 2) {
+      geo::synchronize();
+      physical(1, {inlet}, "inlet");
+      physical(1, {outlet}, "outlet");
+      physical(1, {bottom, top}, "walls");
+      physical(1, {a1, a2, a3, a4}, "cylinder");
+      physical(2, {surface}, "fluid");
+      gmsh::model::mesh::generate(2);
+    } else {
+      gmsh::vectorpair out;
+      geo::extrude({{2, surface}}, 0, 0, spec.depth, out, {spec.layers}, {}, true);
+      geo::synchronize();
+      physical(2, {surface}, "front");
+      physical(2, {out[0].second}, "back");
+      physical(2, {out[2].second, out[4].second}, "walls");
+      physical(2, {out[3].second}, "outlet");
+      physical(2, {out[5].second}, "inlet");
+      physical(2, {out[6].second, out[7].second, out[8].second, out[9].second}, "cylinder");
+      physical(3, {out[1].second}, "fluid");
+      gmsh::model::mesh::generate(3);
+    }
+    data = extract_model("channel_cylinder");
+    write_model(write_to);
+  });
+  return data;
+}
+
+double naca0012_half_thickness(double x) {
+  return 0.594689181 * (0.298222773 * std::sqrt(x) - 0.127125232 * x - 0.357907906 * x * x +
+                        0.291984971 * x * x * x - 0.105174606 * x * x * x * x);
+}
+
+MeshData generate_naca0012(const AirfoilSpec& spec, const std::filesystem::path& write_to) {
+  BFSI_REQUIRE(spec.farfield_radius > 2.0, core::InputError("naca0012: the far field must be more than 2 chords away"));
+  BFSI_REQUIRE(spec.profile_points >= 20, core::InputError("naca0012: profile_points must be at least 20"));
+  GmshSession session;
+  MeshData data;
+  gmsh_call("generate the NACA 0012 mesh", [&] {
+    namespace geo = gmsh::model::geo;
+    const double angle = spec.angle_deg * std::numbers::pi / 180.0;
+    auto point = [&](double x, double y) {
+      // Nose up by `angle` about mid-chord.
+      const double dx = x - 0.5;
+      return geo::addPoint(0.5 + dx * std::cos(angle) + y * std::sin(angle), -dx * std::sin(angle) + y * std::cos(angle),
+                           0.0);
+    };
+    const int n = spec.profile_points;
+    const int te = point(1.0, 0.0);
+    const int le = point(0.0, 0.0);
+    std::vector<int> upper{te}, lower{le};
+    for (int i = 1; i < n; ++i) {
+      const double x = 0.5 * (1.0 + std::cos(std::numbers::pi * i / n));  // from the TE to the LE
+      upper.push_back(point(x, naca0012_half_thickness(x)));
+    }
+    upper.push_back(le);
+    for (int i = n - 1; i >= 1; --i) {
+      const double x = 0.5 * (1.0 + std::cos(std::numbers::pi * i / n));  // from the LE to the TE
+      lower.push_back(point(x, -naca0012_half_thickness(x)));
+    }
+    lower.push_back(te);
+    const int su = geo::addSpline(upper);
+    const int sl = geo::addSpline(lower);
+    const double r = spec.farfield_radius;
+    const int c = geo::addPoint(0.5, 0, 0);
+    const int f1 = geo::addPoint(0.5 + r, 0, 0), f2 = geo::addPoint(0.5, r, 0), f3 = geo::addPoint(0.5 - r, 0, 0),
+              f4 = geo::addPoint(0.5, -r, 0);
+    const int a1 = geo::addCircleArc(f1, c, f2), a2 = geo::addCircleArc(f2, c, f3), a3 = geo::addCircleArc(f3, c, f4),
+              a4 = geo::addCircleArc(f4, c, f1);
+    const int outer = geo::addCurveLoop({a1, a2, a3, a4});
+    const int inner = geo::addCurveLoop({su, sl});
+    const int surface = geo::addPlaneSurface({outer, inner});
+    geo::synchronize();
+    physical(1, {su, sl}, "wall");
+    physical(1, {a1, a2, a3, a4}, "farfield");
+    physical(2, {surface}, "fluid");
+
+    namespace field = gmsh::model::mesh::field;
+    const double scale = std::pow(2.0, spec.refinement);
+    const int d_wall = field::add("Distance");
+    set_field_numbers(d_wall, {"CurvesList", "EdgesList"}, {static_cast<double>(su), static_cast<double>(sl)});
+    set_field_number(d_wall, {"NumPointsPerCurve", "NNodesByEdge", "Sampling"}, 4.0 * n);
+    const int d_edge = field::add("Distance");
+    set_field_numbers(d_edge, {"PointsList", "NodesList"}, {static_cast<double>(le), static_cast<double>(te)});
+    const int h_wall = field::add("MathEval");
+    field::setString(h_wall, "F", fmt::format("({} + {} * F{}) / {}", spec.surface_size, spec.growth, d_wall, scale));
+    const int h_edge = field::add("MathEval");
+    field::setString(h_edge, "F", fmt::format("({} + {} * F{}) / {}", spec.edge_size, spec.growth, d_edge, scale));
+    const int h_min = field::add("Min");
+    set_field_numbers(h_min, {"FieldsList"}, {static_cast<double>(h_wall), static_cast<double>(h_edge)});
+    field::setAsBackgroundMesh(h_min);
+    set_option({"Mesh.MeshSizeExtendFromBoundary", "Mesh.CharacteristicLengthExtendFromBoundary"}, 0);
+    set_option({"Mesh.MeshSizeFromPoints", "Mesh.CharacteristicLengthFromPoints"}, 0);
+    set_option({"Mesh.MeshSizeFromCurvature", "Mesh.CharacteristicLengthFromCurvature"}, 0);
+    gmsh::option::setNumber("Mesh.Algorithm", 6);
+    gmsh::model::mesh::generate(2);
+    data = extract_model("naca0012");
+    write_model(write_to);
+  });
+  return data;
+}
+
+void jitter_interior_nodes(MeshData& data, double amplitude, unsigned seed) {
+  std::vector<char> on_boundary(data.nodes.size(), 0);
+  for (Index v : data.bface_nodes) on_boundary[static_cast<std::size_t>(v)] = 1;
+  std::mt19937 generator(seed);
+  std::uniform_real_distribution<double> offset(-amplitude, amplitude);
+  for (std::size_t v = 0; v < data.nodes.size(); ++v) {
+    if (on_boundary[v]) continue;
+    for (int k = 0; k < data.dim; ++k) data.nodes[v][k] += offset(generator);
+  }
+}
+
+}  // namespace bfsi::mesh

@@ -1,0 +1,140 @@
+// The [mesh] section of a case file.
+#include "mesh/mesh_case.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "mesh/gmsh_io.hpp"
+
+namespace bfsi::mesh {
+
+namespace {
+
+std::filesystem::path relative_to_case(const io::Case& config, const std::string& file) {
+  std::filesystem::path path(file);
+  if (path.is_absolute() || config.source().empty()) return path;
+  const std::filesystem::path case_file(config.source());
+  return case_file.has_parent_path() ? case_file.parent_path() / path : path;
+}
+
+CellType parse_cell_type(const std::string& name) {
+  for (CellType t : {CellType::triangle, CellType::quadrilateral, CellType::tetrahedron, CellType::prism,
+                     CellType::pyramid, CellType::hexahedron}) {
+    if (to_string(t) == name) return t;
+  }
+  throw core::InputError(fmt::format("unknown cell type '{}'", name));
+}
+
+}  // namespace
+
+void declare_schema(io::Schema& schema) {
+  schema.section("mesh", "The computational mesh: a parametric Gmsh geometry or a .msh file.");
+  schema.add_string("mesh.source", "box")
+      .choices({"box", "channel_cylinder", "naca0012", "file"})
+      .doc("Where the mesh comes from: a generator or mesh.file");
+  schema.add_string("mesh.file", "").doc("Gmsh mesh file (.msh), relative to the case file; for source = file");
+  schema.add_string("mesh.write_msh", "")
+      .doc("Also write the generated mesh here (.msh 2.2, e.g. for gmshToFoam); relative to the case file");
+  schema.add_real("mesh.jitter", 0.0)
+      .range(0.0, 0.45)
+      .unit("-")
+      .doc("Box only: random offset of interior nodes, as a fraction of the smallest spacing");
+
+  schema.section("mesh.box", "A structured rectangle or box, patches xmin, xmax, ymin, ymax, zmin, zmax.");
+  schema.add_integer("mesh.box.dim", 2).range(2, 3).doc("Dimension");
+  schema.add_string("mesh.box.cell", "triangle")
+      .choices({"triangle", "quadrilateral", "tetrahedron", "prism", "hexahedron"})
+      .doc("Cell type (2D: triangle, quadrilateral; 3D: tetrahedron, prism, hexahedron)");
+  schema.add_reals("mesh.box.origin", {0.0, 0.0, 0.0}).min_size(3).unit("m").doc("Lower corner x, y, z");
+  schema.add_reals("mesh.box.length", {1.0, 1.0, 1.0}).min_size(3).min(0.0).unit("m").doc("Edge lengths x, y, z");
+  schema.add_reals("mesh.box.cells", {16, 16, 1}).min_size(3).range(1, 1e5).doc("Cells along x, y, z");
+
+  schema.section("mesh.channel_cylinder", "A channel with a circular cylinder (patches inlet, outlet, walls, cylinder).");
+  schema.add_integer("mesh.channel_cylinder.dim", 2).range(2, 3).doc("Dimension (3: extruded prisms)");
+  schema.add_real("mesh.channel_cylinder.length", 2.2).positive().unit("m").doc("Channel length");
+  schema.add_real("mesh.channel_cylinder.height", 0.41).positive().unit("m").doc("Channel height");
+  schema.add_real("mesh.channel_cylinder.centre_x", 0.2).unit("m").doc("Cylinder centre x");
+  schema.add_real("mesh.channel_cylinder.centre_y", 0.2).unit("m").doc("Cylinder centre y");
+  schema.add_real("mesh.channel_cylinder.radius", 0.05).positive().unit("m").doc("Cylinder radius");
+  schema.add_real("mesh.channel_cylinder.size", 0.02).positive().unit("m").doc("Cell size in the channel");
+  schema.add_real("mesh.channel_cylinder.cylinder_size", 0.005).positive().unit("m").doc("Cell size on the cylinder");
+  schema.add_real("mesh.channel_cylinder.depth", 0.05).positive().unit("m").doc("3D: span");
+  schema.add_integer("mesh.channel_cylinder.layers", 4).range(1, 10000).doc("3D: cells across the span");
+
+  schema.section("mesh.naca0012", "NACA 0012 (unit chord, sharp trailing edge) in a circular far field.");
+  schema.add_real("mesh.naca0012.farfield_radius", 100.0).min(2.0).unit("m").doc("Far-field radius (chords)");
+  schema.add_real("mesh.naca0012.surface_size", 0.02).positive().unit("m").doc("Cell size on the aerofoil");
+  schema.add_real("mesh.naca0012.edge_size", 0.004).positive().unit("m").doc("Cell size at leading and trailing edges");
+  schema.add_real("mesh.naca0012.growth", 0.15).positive().unit("-").doc("Cell size growth per unit distance");
+  schema.add_integer("mesh.naca0012.refinement", 0).range(0, 8).doc("Refinement level: every size halves per level");
+  schema.add_integer("mesh.naca0012.profile_points", 200).range(20, 100000).doc("Spline points per side");
+  schema.add_real("mesh.naca0012.angle", 0.0).range(-30, 30).unit("deg").doc("Rotate the aerofoil nose up");
+}
+
+MeshData mesh_data_from_case(const io::Case& config) {
+  const std::string& source = config.string("mesh.source");
+  const std::string write = config.string("mesh.write_msh");
+  const std::filesystem::path write_to = write.empty() ? std::filesystem::path() : relative_to_case(config, write);
+  if (source == "file") {
+    const std::string& file = config.string("mesh.file");
+    BFSI_REQUIRE(!file.empty(), core::InputError(config.describe("mesh.file", "mesh.source = \"file\" needs mesh.file")));
+    return read_msh(relative_to_case(config, file));
+  }
+  if (source == "box") {
+    BoxSpec spec;
+    spec.dim = static_cast<int>(config.integer("mesh.box.dim"));
+    try {
+      spec.type = parse_cell_type(config.string("mesh.box.cell"));
+    } catch (const core::InputError& e) {
+      throw core::InputError(config.describe("mesh.box.cell", e.what()));
+    }
+    const auto& origin = config.reals("mesh.box.origin");
+    const auto& length = config.reals("mesh.box.length");
+    const auto& cells = config.reals("mesh.box.cells");
+    for (int k = 0; k < 3; ++k) {
+      spec.origin[k] = origin[static_cast<std::size_t>(k)];
+      spec.length[k] = length[static_cast<std::size_t>(k)];
+      spec.cells[static_cast<std::size_t>(k)] = static_cast<int>(std::lround(cells[static_cast<std::size_t>(k)]));
+    }
+    if (dimension(spec.type) != spec.dim) {
+      throw core::InputError(config.describe(
+          "mesh.box.cell", fmt::format("a {} is not a {}D cell (mesh.box.dim)", to_string(spec.type), spec.dim)));
+    }
+    MeshData data = generate_box(spec, write_to);
+    const double jitter = config.real("mesh.jitter");
+    if (jitter > 0.0) {
+      double spacing = 1e300;
+      for (int k = 0; k < spec.dim; ++k) spacing = std::min(spacing, spec.length[k] / spec.cells[static_cast<std::size_t>(k)]);
+      jitter_interior_nodes(data, jitter * spacing, 12345u);
+    }
+    return data;
+  }
+  if (source == "channel_cylinder") {
+    ChannelCylinderSpec spec;
+    spec.dim = static_cast<int>(config.integer("mesh.channel_cylinder.dim"));
+    spec.length = config.real("mesh.channel_cylinder.length");
+    spec.height = config.real("mesh.channel_cylinder.height");
+    spec.centre_x = config.real("mesh.channel_cylinder.centre_x");
+    spec.centre_y = config.real("mesh.channel_cylinder.centre_y");
+    spec.radius = config.real("mesh.channel_cylinder.radius");
+    spec.size = config.real("mesh.channel_cylinder.size");
+    spec.cylinder_size = config.real("mesh.channel_cylinder.cylinder_size");
+    spec.depth = config.real("mesh.channel_cylinder.depth");
+    spec.layers = static_cast<int>(config.integer("mesh.channel_cylinder.layers"));
+    return generate_channel_cylinder(spec, write_to);
+  }
+  AirfoilSpec spec;
+  spec.farfield_radius = config.real("mesh.naca0012.farfield_radius");
+  spec.surface_size = config.real("mesh.naca0012.surface_size");
+  spec.edge_size = config.real("mesh.naca0012.edge_size");
+  spec.growth = config.real("mesh.naca0012.growth");
+  spec.refinement = static_cast<int>(config.integer("mesh.naca0012.refinement"));
+  spec.profile_points = static_cast<int>(config.integer("mesh.naca0012.profile_points"));
+  spec.angle_deg = config.real("mesh.naca0012.angle");
+  return generate_naca0012(spec, write_to);
+}
+
+}  // namespace bfsi::mesh

@@ -1,0 +1,4 @@
+bfsi_add_test(test_mesh
+  SOURCES test_mesh.cpp
+  DEPS bfsi_mesh
+  LABELS unit)
