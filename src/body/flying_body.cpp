@@ -1,0 +1,370 @@
+// The flying body: rigid body + clamped strips, one implicit step by Newton on the body accelerations.
+#include "body/flying_body.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/strings.hpp"
+
+namespace bfsi::body {
+namespace {
+
+Matrix2 rotation2(double angle) {
+  Matrix2 r;
+  r << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  return r;
+}
+// k x v for a vector v in the plane.
+Vector2 perp(const Vector2& v) { return Vector2(-v.y(), v.x()); }
+double cross2(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+structure::StripLoads zero_loads(const structure::StripModel& strip) {
+  const std::size_t n = strip.stations().size();
+  structure::StripLoads loads;
+  loads.tangential.assign(n, 0.0);
+  loads.normal.assign(n, 0.0);
+  return loads;
+}
+
+}  // namespace
+
+structure::RootReaction integrate_strip_loads(const std::vector<double>& stations, const std::vector<Vector2>& points,
+                                              const structure::StripLoads& loads) {
+  const std::size_t n = stations.size();
+  BFSI_REQUIRE(points.size() == n && loads.tangential.size() == n && loads.normal.size() == n &&
+                   (loads.pressure.empty() || loads.pressure.size() == n),
+               core::LogicError(fmt::format("strip loads: {} stations, {} points, {} + {} + {} load values", n,
+                                            points.size(), loads.tangential.size(), loads.normal.size(),
+                                            loads.pressure.size())));
+  // Load per unit length at each station; a follower pressure acts along the deformed normal k x t
+  // (tangent by differences of the station positions).
+  std::vector<Vector2> load(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    load[i] = Vector2(loads.tangential[i], loads.normal[i]);
+    if (!loads.pressure.empty() && n > 1) {
+      const Vector2 tangent = points[std::min(i + 1, n - 1)] - points[i > 0 ? i - 1 : 0];
+      if (tangent.norm() > 0.0) load[i] += loads.pressure[i] * perp(tangent.normalized());
+    }
+  }
+  structure::RootReaction total;
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double h = stations[i + 1] - stations[i];
+    const Vector2& fa = load[i];
+    const Vector2 df = load[i + 1] - fa;
+    const Vector2& ra = points[i];
+    const Vector2 dr = points[i + 1] - ra;
+    total.force += h * (fa + 0.5 * df);
+    // integral over the segment of (ra + t dr) x (fa + t df), t in [0, 1], times h
+    total.moment += h * (cross2(ra, fa) + 0.5 * (cross2(ra, df) + cross2(dr, fa)) + cross2(dr, df) / 3.0);
+  }
+  if (n > 0) {
+    total.force += loads.tip_force;
+    total.moment += cross2(points.back(), loads.tip_force);
+  }
+  return total;
+}
+
+Vector2 FlyingBody::moment_arm(const BodyState& state) const {
+  // Moments are taken about the inertial origin, or about the fixed CG of a pitching body (where
+  // the pivot's force has no moment).
+  if (body_.motion() == BodyMotion::pitch) return Vector2::Zero();
+  return state.position.head<2>();
+}
+
+struct FlyingBody::Kinematics {
+  BodyState state;
+};
+
+FlyingBody::FlyingBody(RigidBody body, std::vector<Clamp> clamps,
+                       std::vector<std::unique_ptr<structure::StripModel>> strips, FlyingBodySettings settings)
+    : body_(std::move(body)), clamps_(std::move(clamps)), strips_(std::move(strips)), settings_(settings) {
+  BFSI_REQUIRE(body_.motion() != BodyMotion::six_dof || strips_.empty(),
+               core::InputError("body.motion = \"6dof\" cannot carry strips: the strip models are planar; use "
+                                "\"pitch\" or \"planar\""));
+  BFSI_REQUIRE(clamps_.size() == strips_.size(),
+               core::InputError(fmt::format("flying body: {} clamps for {} strips; give one [[body.clamp]] per strip",
+                                            clamps_.size(), strips_.size())));
+  for (const auto& strip : strips_) BFSI_REQUIRE(strip != nullptr, core::LogicError("flying body: null strip"));
+  n_unknowns_ = body_.motion() == BodyMotion::pitch ? 1 : 3;
+  loads_n_.body = body_.accepted_loads();
+  for (const auto& strip : strips_) loads_n_.strips.push_back(zero_loads(*strip));
+  loads_trial_ = loads_n_;
+  external_n_ = external_resultants(body_.accepted_state(), loads_n_.body, loads_n_.strips);
+  invariants_n_ = invariants_of(body_.accepted_state());
+}
+
+void FlyingBody::set_accepted_loads(const FlyingBodyLoads& loads) {
+  loads_n_ = loads;
+  if (loads_n_.strips.empty()) {
+    for (const auto& strip : strips_) loads_n_.strips.push_back(zero_loads(*strip));
+  }
+  BFSI_REQUIRE(loads_n_.strips.size() == strips_.size(),
+               core::LogicError("FlyingBody::set_accepted_loads: one StripLoads per strip"));
+  body_.set_accepted_loads(loads_n_.body);
+  loads_trial_ = loads_n_;
+  external_n_ = external_resultants(body_.accepted_state(), loads_n_.body, loads_n_.strips);
+  invariants_n_ = invariants_of(body_.accepted_state());
+}
+
+FlyingBody::Kinematics FlyingBody::kinematics_from(const Eigen::VectorXd& accelerations, double dt) const {
+  const BodyState& s0 = body_.accepted_state();
+  Kinematics k{s0};
+  BodyState& s1 = k.state;
+  s1.time = s0.time + dt;
+  if (body_.motion() == BodyMotion::planar) {
+    s1.acceleration = Vector3(accelerations(0), accelerations(1), 0.0);
+    s1.velocity = s0.velocity + 0.5 * dt * (s0.acceleration + s1.acceleration);
+    s1.position = s0.position + 0.5 * dt * (s0.velocity + s1.velocity);
+  }
+  const double alpha = accelerations(n_unknowns_ - 1);
+  s1.angular_acceleration = Vector3(0.0, 0.0, alpha);
+  s1.angular_velocity = Vector3(0.0, 0.0, s0.angular_velocity.z() + 0.5 * dt * (s0.angular_acceleration.z() + alpha));
+  s1.pitch = s0.pitch + 0.5 * dt * (s0.angular_velocity.z() + s1.angular_velocity.z());
+  s1.attitude = planar_attitude(s1.pitch);
+  return k;
+}
+
+FlyingBody::Resultants FlyingBody::external_resultants(const BodyState& state, const BodyLoads& body_loads,
+                                                       const std::vector<structure::StripLoads>& strip_loads) const {
+  // Fluid loads on body and strips and the weight of everything: total force and moment about the
+  // inertial origin.
+  Resultants total;
+  const Vector2 x = moment_arm(state);
+  const Vector2 gravity = body_.gravity().head<2>();
+  const double body_mass = body_.properties().mass;
+  total.force = body_loads.force.head<2>() + body_mass * gravity;
+  total.moment = body_loads.moment.z() + cross2(x, total.force);
+  const Matrix2 body_rotation = rotation2(state.pitch);
+  for (std::size_t j = 0; j < strips_.size(); ++j) {
+    const structure::StripModel& strip = *strips_[j];
+    const Vector2 root = x + body_rotation * clamps_[j].point;
+    const Matrix2 root_rotation = rotation2(state.pitch + clamps_[j].direction);
+    const structure::RootReaction fluid = integrate_strip_loads(strip.stations(), strip.positions(), strip_loads.at(j));
+    const Vector2 fluid_force = root_rotation * fluid.force;
+    const Vector2 weight = strip.mass() * gravity;
+    const Vector2 centre = root + root_rotation * strip.first_moment_of_mass() / strip.mass();
+    total.force += fluid_force + weight;
+    total.moment += fluid.moment + cross2(root, fluid_force) + cross2(centre, weight);
+  }
+  return total;
+}
+
+Vector2 FlyingBody::strip_momentum(std::size_t j, const BodyState& state, double* angular_momentum_about_origin) const {
+  const structure::StripModel& strip = *strips_[j];
+  const Matrix2 body_rotation = rotation2(state.pitch);
+  const Matrix2 root_rotation = rotation2(state.pitch + clamps_[j].direction);
+  const double rate = state.angular_velocity.z();
+  const Vector2 arm = body_rotation * clamps_[j].point;
+  const Vector2 root = moment_arm(state) + arm;
+  const Vector2 root_velocity = root_rotation.transpose() * (state.velocity.head<2>() + rate * perp(arm));
+  const Vector2 first_moment = strip.first_moment_of_mass();
+  // P = m v_o + w k x S + p_rel; H_o = S x v_o + w J + h_rel (root frame, about the root)
+  const Vector2 momentum_root = strip.mass() * root_velocity + rate * perp(first_moment) + strip.relative_linear_momentum();
+  const double angular_root = cross2(first_moment, root_velocity) + rate * strip.moment_of_inertia_about_root() +
+                              strip.relative_angular_momentum();
+  const Vector2 momentum = root_rotation * momentum_root;
+  *angular_momentum_about_origin = cross2(root, momentum) + angular_root;
+  return momentum;
+}
+
+SystemInvariants FlyingBody::invariants_of(const BodyState& state) const {
+  SystemInvariants inv;
+  const double body_mass = body_.properties().mass;
+  const double inertia = body_.properties().inertia(2, 2);
+  const Vector2 x = moment_arm(state);
+  const Vector2 v = state.velocity.head<2>();
+  const double rate = state.angular_velocity.z();
+  const Vector2 gravity = body_.gravity().head<2>();
+  inv.linear_momentum = body_mass * v;
+  inv.angular_momentum = inertia * rate + body_mass * cross2(x, v);
+  inv.kinetic_energy = 0.5 * body_mass * v.squaredNorm() + 0.5 * inertia * rate * rate;
+  inv.potential_energy = -body_mass * gravity.dot(x);
+  const Matrix2 body_rotation = rotation2(state.pitch);
+  for (std::size_t j = 0; j < strips_.size(); ++j) {
+    const structure::StripModel& strip = *strips_[j];
+    double angular = 0.0;
+    inv.linear_momentum += strip_momentum(j, state, &angular);
+    inv.angular_momentum += angular;
+    const Matrix2 root_rotation = rotation2(state.pitch + clamps_[j].direction);
+    const Vector2 arm = body_rotation * clamps_[j].point;
+    const Vector2 root_velocity = root_rotation.transpose() * (v + rate * perp(arm));
+    const Vector2 first_moment = strip.first_moment_of_mass();
+    // T = 1/2 m v_o^2 + v_o . (w k x S + p_rel) + 1/2 w^2 J + w h_rel + T_rel
+    inv.kinetic_energy += 0.5 * strip.mass() * root_velocity.squaredNorm() +
+                          root_velocity.dot(rate * perp(first_moment) + strip.relative_linear_momentum()) +
+                          0.5 * rate * rate * strip.moment_of_inertia_about_root() +
+                          rate * strip.relative_angular_momentum() + strip.relative_kinetic_energy();
+    inv.strain_energy += strip.strain_energy();
+    const Vector2 root = x + arm;
+    inv.potential_energy -= gravity.dot(strip.mass() * root + root_rotation * first_moment);
+  }
+  return inv;
+}
+
+Eigen::VectorXd FlyingBody::evaluate(const Eigen::VectorXd& accelerations, double dt, const FlyingBodyLoads& loads) {
+  const Kinematics k = kinematics_from(accelerations, dt);
+  const BodyState& s0 = body_.accepted_state();
+  const BodyState& s1 = k.state;
+  const Vector2 gravity = body_.gravity().head<2>();
+  const double rate = s1.angular_velocity.z();
+  const double alpha = s1.angular_acceleration.z();
+  const Matrix2 body_rotation = rotation2(s1.pitch);
+  for (std::size_t j = 0; j < strips_.size(); ++j) {
+    const Vector2 arm = body_rotation * clamps_[j].point;
+    // a_root = a_cg + alpha k x c - w^2 c; a uniform weight field acts on the strip as a base
+    // acceleration of -g (equivalence), so the strip model never needs its mass distribution here.
+    const Vector2 root_acceleration = s1.acceleration.head<2>() + alpha * perp(arm) - rate * rate * arm;
+    structure::BaseMotion base;
+    base.acceleration = rotation2(s1.pitch + clamps_[j].direction).transpose() * (root_acceleration - gravity);
+    base.angular_velocity = rate;
+    base.angular_acceleration = alpha;
+    strips_[j]->solve(dt, loads.strips[j], base);
+  }
+  const Resultants external = external_resultants(s1, loads.body, loads.strips);
+  Vector2 strips_momentum = Vector2::Zero();
+  double strips_angular = 0.0;
+  for (std::size_t j = 0; j < strips_.size(); ++j) {
+    double angular = 0.0;
+    strips_momentum += strip_momentum(j, s1, &angular);
+    strips_angular += angular;
+  }
+  const double body_mass = body_.properties().mass;
+  const double inertia = body_.properties().inertia(2, 2);
+  Eigen::VectorXd balanced(n_unknowns_);
+  Vector2 velocity = Vector2::Zero();
+  if (body_.motion() == BodyMotion::planar) {
+    const Vector2 momentum = invariants_n_.linear_momentum + 0.5 * dt * (external_n_.force + external.force);
+    velocity = (momentum - strips_momentum) / body_mass;
+    balanced.head<2>() = 2.0 * (velocity - s0.velocity.head<2>()) / dt - s0.acceleration.head<2>();
+  }
+  const double angular = invariants_n_.angular_momentum + 0.5 * dt * (external_n_.moment + external.moment);
+  const double body_rate = (angular - strips_angular - body_mass * cross2(moment_arm(s1), velocity)) / inertia;
+  balanced(n_unknowns_ - 1) = 2.0 * (body_rate - s0.angular_velocity.z()) / dt - s0.angular_acceleration.z();
+  return balanced;
+}
+
+void FlyingBody::solve(double dt, const FlyingBodyLoads& loads_in) {
+  BFSI_REQUIRE(dt > 0.0, core::LogicError("FlyingBody::solve: dt must be > 0"));
+  FlyingBodyLoads loads = loads_in;
+  if (loads.strips.empty()) {
+    for (const auto& strip : strips_) loads.strips.push_back(zero_loads(*strip));
+  }
+  BFSI_REQUIRE(loads.strips.size() == strips_.size(),
+               core::LogicError(fmt::format("FlyingBody::solve: {} StripLoads for {} strips", loads.strips.size(),
+                                            strips_.size())));
+  loads.body.force.z() = 0.0;
+  loads.body.moment.head<2>().setZero();
+  const BodyState& s0 = body_.accepted_state();
+  Eigen::VectorXd x(n_unknowns_);
+  if (n_unknowns_ == 3) x.head<2>() = s0.acceleration.head<2>();
+  x(n_unknowns_ - 1) = s0.angular_acceleration.z();
+
+  const auto residual_of = [&](const Eigen::VectorXd& trial) -> Eigen::VectorXd {
+    return trial - evaluate(trial, dt, loads);
+  };
+  // The residual measured as a velocity error, dt/2 (a - a_balanced), relative to the speeds of the
+  // step (translation and rotation separately): free of the cancellation in 2 (v1 - v0) / dt.
+  const auto size_of = [&](const Eigen::VectorXd& residual, const Eigen::VectorXd& trial) {
+    const Kinematics k = kinematics_from(trial, dt);
+    double worst = 0.0;
+    if (n_unknowns_ == 3) {
+      const double speed = std::max({s0.velocity.norm(), k.state.velocity.norm(), 1e-300});
+      worst = 0.5 * dt * residual.head<2>().lpNorm<Eigen::Infinity>() / speed;
+    }
+    const double rate = std::max({std::abs(s0.angular_velocity.z()), std::abs(k.state.angular_velocity.z()), 1e-300});
+    return std::max(worst, 0.5 * dt * std::abs(residual(n_unknowns_ - 1)) / rate);
+  };
+  Eigen::VectorXd residual = residual_of(x);
+  double relative = size_of(residual, x);
+  Eigen::MatrixXd jacobian;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  bool have_jacobian = false;
+  int iteration = 0;
+  double previous = relative;
+  while (relative > settings_.tolerance && residual.lpNorm<Eigen::Infinity>() > 0.0) {
+    // Round-off floor: a fresh Newton step no longer reduces a residual that is already tiny.
+    if (iteration >= 2 && relative > 0.5 * previous && relative < 1e3 * settings_.tolerance) break;
+    if (iteration >= settings_.max_iterations) {
+      throw core::RuntimeError(fmt::format(
+          "flying body: the body-strip step did not converge at t = {} s in {} Newton iterations (relative residual "
+          "{:.3e} > {:.1e}); reduce the time step or raise body.max_iterations",
+          core::format_number(s0.time + dt), iteration, relative, settings_.tolerance));
+    }
+    if (!have_jacobian || relative > 0.25 * previous) {
+      // Finite-difference Jacobian of the residual (the strips respond affinely to accelerations).
+      jacobian.resize(n_unknowns_, n_unknowns_);
+      const double scale = std::max(x.lpNorm<Eigen::Infinity>(), 1.0);
+      for (int i = 0; i < n_unknowns_; ++i) {
+        Eigen::VectorXd shifted = x;
+        const double h = 1e-6 * scale;
+        shifted(i) += h;
+        jacobian.col(i) = (residual_of(shifted) - residual) / h;
+      }
+      lu.compute(jacobian);
+      have_jacobian = true;
+    }
+    x -= lu.solve(residual);
+    previous = relative;
+    residual = residual_of(x);
+    relative = size_of(residual, x);
+    ++iteration;
+  }
+  last_iterations_ = iteration;
+  last_residual_ = relative;
+  const Kinematics k = kinematics_from(x, dt);
+  body_.set_trial(k.state, loads.body);
+  loads_trial_ = loads;
+}
+
+void FlyingBody::accept() {
+  body_.accept();
+  for (auto& strip : strips_) strip->accept();
+  loads_n_ = loads_trial_;
+  external_n_ = external_resultants(body_.accepted_state(), loads_n_.body, loads_n_.strips);
+  invariants_n_ = invariants_of(body_.accepted_state());
+}
+
+SystemInvariants FlyingBody::invariants() const { return invariants_of(body_.state()); }
+
+Vector2 FlyingBody::root_position(std::size_t j) const {
+  const BodyState& s = body_.state();
+  return s.position.head<2>() + rotation2(s.pitch) * clamps_.at(j).point;
+}
+
+double FlyingBody::root_angle(std::size_t j) const { return body_.state().pitch + clamps_.at(j).direction; }
+
+std::vector<Vector2> FlyingBody::station_positions(std::size_t j) const {
+  const Matrix2 rotation = rotation2(root_angle(j));
+  const Vector2 root = root_position(j);
+  std::vector<Vector2> points;
+  for (const Vector2& r : strips_.at(j)->positions()) points.push_back(root + rotation * r);
+  return points;
+}
+
+std::vector<Vector2> FlyingBody::station_velocities(std::size_t j) const {
+  const BodyState& s = body_.state();
+  const Matrix2 rotation = rotation2(root_angle(j));
+  const double rate = s.angular_velocity.z();
+  const Vector2 cg_velocity = s.velocity.head<2>();
+  const Vector2 cg = s.position.head<2>();
+  const std::vector<Vector2> points = station_positions(j);
+  const std::vector<Vector2> relative = strips_.at(j)->velocities();
+  std::vector<Vector2> velocities;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    velocities.push_back(cg_velocity + rate * perp(points[i] - cg) + rotation * relative[i]);
+  }
+  return velocities;
+}
+
+structure::RootReaction FlyingBody::root_reaction_inertial(std::size_t j) const {
+  structure::RootReaction reaction = strips_.at(j)->root_reaction();
+  reaction.force = rotation2(root_angle(j)) * reaction.force;
+  return reaction;
+}
+
+}  // namespace bfsi::body

@@ -1,0 +1,118 @@
+// The flying body: a rigid body with strips clamped to it, advanced together in one implicit step
+// (the solid participant of the coupling, the paper's Fig. 5).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "body/rigid_body.hpp"
+#include "structure/strip_model.hpp"
+
+namespace bfsi::body {
+
+/// Where a strip is clamped: a point and a direction of its undeformed axis in body axes.
+struct Clamp {
+  Vector2 point = Vector2::Zero();  ///< from the CG, body x-y axes (m); the base of a capsule: (-(L_B - L_CG), 0)
+  double direction = 3.14159265358979323846;  ///< angle of the strip's x axis from the body's x axis (rad); pi: aft
+};
+
+/// Loads on the flying body at one instant (t_{n+1} in solve()).
+struct FlyingBodyLoads {
+  BodyLoads body;                                ///< fluid force and moment about the CG on the body, inertial
+  std::vector<structure::StripLoads> strips;     ///< fluid loads per strip at its stations, root frame (may be empty: none)
+};
+
+/// Inertial-frame momenta and energy of body + strips.
+struct SystemInvariants {
+  Vector2 linear_momentum = Vector2::Zero();  ///< kg m/s
+  double angular_momentum = 0.0;              ///< about the inertial origin (the fixed CG for pitch), kg m^2/s
+  double kinetic_energy = 0.0;                ///< J (body + absolute kinetic energy of the strips)
+  double strain_energy = 0.0;                 ///< J
+  double potential_energy = 0.0;              ///< gravity, J
+  double energy() const { return kinetic_energy + strain_energy + potential_energy; }
+};
+
+/// Settings of the implicit body-strip step.
+struct FlyingBodySettings {
+  double tolerance = 1e-12;  ///< Newton: |residual| <= tolerance * acceleration scale
+  int max_iterations = 30;
+};
+
+/// A planar rigid body (pitch or 3-DOF) with strips. One step solves, by Newton's method on the body
+/// accelerations at t_{n+1} (finite-difference Jacobian, each evaluation one strip solve), the body
+/// equations written as balances of the whole system's momenta (Eqs. 19-20 in impulse form):
+///   m_b v1 = P_n - sum_j P_j(n+1) + (external impulse, trapezoidal)
+///   I_b w1 + m_b (x1 x v1) = H_n - sum_j H_j(n+1) + (external angular impulse, trapezoidal)
+/// with the body's kinematics from the trapezoidal (Newmark average-acceleration) rule and each strip
+/// solved with the base motion of its clamp. The impulse the strip exerts on the body over a step
+/// is thus exactly the change of the strip's momentum less the fluid impulse on it, so body + strips
+/// conserve linear and angular momentum to round-off in vacuum, whatever the strip model.
+class FlyingBody {
+public:
+  FlyingBody(RigidBody body, std::vector<Clamp> clamps, std::vector<std::unique_ptr<structure::StripModel>> strips,
+             FlyingBodySettings settings = {});
+
+  std::size_t n_strips() const { return strips_.size(); }
+  const RigidBody& body() const { return body_; }
+  const structure::StripModel& strip(std::size_t j) const { return *strips_.at(j); }
+  const Clamp& clamp(std::size_t j) const { return clamps_.at(j); }
+
+  /// Sets the loads of the accepted state at t0 (call before the first step if they are not zero).
+  void set_accepted_loads(const FlyingBodyLoads& loads);
+  /// Advances from the accepted state at t_n to t_n + dt with the loads at t_{n+1}; repeatable.
+  void solve(double dt, const FlyingBodyLoads& loads);
+  /// Makes the last solve() the accepted state (body and strips).
+  void accept();
+
+  /// Time of the trial state.
+  double time() const { return body_.state().time; }
+  /// Newton iterations of the last solve() and the final residual (relative).
+  int last_iterations() const { return last_iterations_; }
+  double last_residual() const { return last_residual_; }
+
+  /// Invariants of the trial state (the accepted one right after accept()).
+  SystemInvariants invariants() const;
+
+  /// Inertial position of strip j's root and the angle of its root frame (trial state).
+  Vector2 root_position(std::size_t j) const;
+  double root_angle(std::size_t j) const;
+  /// Inertial positions and absolute velocities of strip j's stations (trial state).
+  std::vector<Vector2> station_positions(std::size_t j) const;
+  std::vector<Vector2> station_velocities(std::size_t j) const;
+  /// The root reaction of strip j on the body (force inertial, moment about the root) of the last solve.
+  structure::RootReaction root_reaction_inertial(std::size_t j) const;
+
+private:
+  struct Kinematics;
+  struct Resultants {
+    Vector2 force = Vector2::Zero();
+    double moment = 0.0;  // about the inertial origin
+  };
+  Kinematics kinematics_from(const Eigen::VectorXd& accelerations, double dt) const;
+  Eigen::VectorXd evaluate(const Eigen::VectorXd& accelerations, double dt, const FlyingBodyLoads& loads);
+  Resultants external_resultants(const BodyState& state, const BodyLoads& body_loads,
+                                 const std::vector<structure::StripLoads>& strip_loads) const;
+  SystemInvariants invariants_of(const BodyState& state) const;
+  Vector2 moment_arm(const BodyState& state) const;
+  Vector2 strip_momentum(std::size_t j, const BodyState& state, double* angular_momentum_about_origin) const;
+
+  RigidBody body_;
+  std::vector<Clamp> clamps_;
+  std::vector<std::unique_ptr<structure::StripModel>> strips_;
+  FlyingBodySettings settings_;
+  int n_unknowns_;
+  FlyingBodyLoads loads_n_;
+  FlyingBodyLoads loads_trial_;
+  Resultants external_n_;
+  SystemInvariants invariants_n_;
+  int last_iterations_ = 0;
+  double last_residual_ = 0.0;
+};
+
+/// Piecewise-linear loads per unit length at `stations`, integrated exactly along a piecewise-linear
+/// curve through `points`: the total force and its moment about the first point (root) — the
+/// quadrature the flying body uses for the fluid impulse on a strip.
+structure::RootReaction integrate_strip_loads(const std::vector<double>& stations, const std::vector<Vector2>& points,
+                                              const structure::StripLoads& loads);
+
+}  // namespace bfsi::body
