@@ -1,6 +1,7 @@
 // The schema of a simulation case file, composed from the keys each part of bfsi declares.
 #include "sim/case_schema.hpp"
 
+#include "fluid/fluid_schema.hpp"
 #include "sim/scenario.hpp"
 
 namespace bfsi::sim {
@@ -16,6 +17,7 @@ io::Schema case_schema() {
     schema.add_string("case.scenario", names.front()).choices(names).doc("Kind of simulation `bfsi run` performs");
   }
   // Each part declares its own sections next to the code that reads them.
+  fluid::declare_schema(schema);
   return schema;
 }
 

@@ -1,0 +1,64 @@
+// The interface of every fluid model (quasi-steady aerodynamics, finite volume), as the coupling
+// layer sees it: body and strip kinematics in, loads on the body and the strips out.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/types.hpp"
+#include "structure/strip_model.hpp"
+
+namespace bfsi::fluid {
+
+// Frames. Inertial frame: the free stream flows along -X (the body flies along +X), Y up, Z = X x Y.
+// Pitch is the angle of the body axis (from the base to the nose) from +X, positive nose-up (+Z).
+
+/// Planar motion of the body, inertial frame.
+struct BodyState {
+  Vector2 cg_position = Vector2::Zero();
+  Vector2 cg_velocity = Vector2::Zero();  ///< velocity of the CG relative to still air, on top of the flight speed
+  double pitch = 0.0;                     ///< rad
+  double pitch_rate = 0.0;                ///< rad/s
+};
+
+/// The shape and motion of one strip, in the inertial frame.
+struct StripState {
+  Vector2 root_position = Vector2::Zero();
+  Vector2 root_velocity = Vector2::Zero();  ///< relative to still air, on top of the flight speed
+  double root_angle = 0.0;                  ///< angle of the strip's root-frame x axis from +X (rad)
+  double root_rate = 0.0;                   ///< rate of the root frame (rad/s)
+  double width = 0.0;                       ///< m
+  std::vector<double> stations;             ///< arc length from the root (m)
+  std::vector<Vector2> positions;           ///< deformed stations, root frame
+  std::vector<Vector2> velocities;          ///< relative to the root frame
+};
+
+/// Loads of one fluid solve.
+struct FluidLoads {
+  Vector2 body_force = Vector2::Zero();  ///< on the body alone, inertial frame (N)
+  double body_moment = 0.0;              ///< on the body alone, about the CG, +Z (N m)
+  std::vector<structure::StripLoads> strips;  ///< per strip, at its stations, root-frame components
+  // Diagnostics of the body alone, body axes: axial (aft positive), normal (up), moment about the CG.
+  double incidence = 0.0;  ///< rad
+  double c_axial = 0.0;
+  double c_normal = 0.0;
+  double c_moment = 0.0;
+};
+
+/// A fluid model. solve() may be called again and again for the same step (strong coupling);
+/// accept() commits the step, for models with a state of their own.
+class FluidModel {
+public:
+  virtual ~FluidModel() = default;
+  virtual std::string name() const = 0;
+  virtual FluidLoads solve(double time, double dt, const BodyState& body, const std::vector<StripState>& strips) = 0;
+  virtual void accept() = 0;
+  /// Flight speed (m/s) and dynamic pressure (Pa) of the free stream.
+  virtual double flight_speed() const = 0;
+  virtual double dynamic_pressure() const = 0;
+};
+
+/// Velocity of still air relative to the body's flight, inertial frame: (-V, 0).
+inline Vector2 free_stream(double speed) { return {-speed, 0.0}; }
+
+}  // namespace bfsi::fluid
