@@ -1,0 +1,118 @@
+// Boundary states of the finite-volume solver.
+#include "fluid/fv/boundary.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/strings.hpp"
+
+namespace bfsi::fluid::fv {
+
+namespace {
+const std::vector<BoundaryType>& all_types() {
+  static const std::vector<BoundaryType> types{
+      BoundaryType::farfield,  BoundaryType::inflow_total,   BoundaryType::outflow_pressure,
+      BoundaryType::slip_wall, BoundaryType::symmetry,       BoundaryType::wall_adiabatic,
+      BoundaryType::wall_isothermal, BoundaryType::dirichlet};
+  return types;
+}
+}  // namespace
+
+std::string to_string(BoundaryType type) {
+  switch (type) {
+    case BoundaryType::farfield: return "farfield";
+    case BoundaryType::inflow_total: return "inflow_total";
+    case BoundaryType::outflow_pressure: return "outflow_pressure";
+    case BoundaryType::slip_wall: return "slip_wall";
+    case BoundaryType::symmetry: return "symmetry";
+    case BoundaryType::wall_adiabatic: return "wall_adiabatic";
+    case BoundaryType::wall_isothermal: return "wall_isothermal";
+    case BoundaryType::dirichlet: return "dirichlet";
+  }
+  return "unknown";
+}
+
+BoundaryType parse_boundary_type(const std::string& name) {
+  std::vector<std::string> names;
+  for (BoundaryType t : all_types()) {
+    if (to_string(t) == name) return t;
+    names.push_back(to_string(t));
+  }
+  const auto guess = core::closest_match(name, names);
+  throw core::InputError(fmt::format("unknown boundary type '{}' ({}){}", name, fmt::join(names, ", "),
+                                     guess ? fmt::format("; did you mean '{}'?", *guess) : std::string()));
+}
+
+Primitive farfield_state(const Primitive& interior, const Primitive& freestream, const Vector3& n, double grid_speed,
+                         const IdealGas& gas) {
+  const double g = gas.gamma;
+  const Vector3 ui = velocity(interior), uf = velocity(freestream);
+  const double ci = sound_speed(interior, gas), cf = sound_speed(freestream, gas);
+  const double qi = ui.dot(n) - grid_speed, qf = uf.dot(n) - grid_speed;
+  // Supersonic: everything from the upwind side.
+  if (qf <= -cf) return freestream;
+  if (qi >= ci) return interior;
+  const double r_out = qi + 2.0 * ci / (g - 1.0);
+  const double r_in = qf - 2.0 * cf / (g - 1.0);
+  const double qb = 0.5 * (r_out + r_in);
+  const double cb = 0.25 * (g - 1.0) * (r_out - r_in);
+  const Primitive& upwind = qb > 0.0 ? interior : freestream;
+  const Vector3 uu = velocity(upwind);
+  const double entropy = upwind[4] / std::pow(upwind[0], g);
+  const double rho = std::pow(cb * cb / (g * entropy), 1.0 / (g - 1.0));
+  const Vector3 ub = uu + (qb - (uu.dot(n) - grid_speed)) * n;
+  Primitive w;
+  w << rho, ub.x(), ub.y(), ub.z(), rho * cb * cb / g;
+  return w;
+}
+
+Primitive inflow_total_state(const Primitive& interior, double p0, double t0, const Vector3& direction,
+                             const IdealGas& gas) {
+  const double g = gas.gamma;
+  const double p = std::min(interior[4], p0);
+  const double m2 = 2.0 / (g - 1.0) * (std::pow(p0 / p, (g - 1.0) / g) - 1.0);
+  const double t = t0 / (1.0 + 0.5 * (g - 1.0) * m2);
+  const double rho = p / (gas.gas_constant * t);
+  const double speed = std::sqrt(std::max(m2, 0.0) * g * gas.gas_constant * t);
+  const Vector3 u = speed * direction.normalized();
+  Primitive w;
+  w << rho, u.x(), u.y(), u.z(), p;
+  return w;
+}
+
+Primitive outflow_pressure_state(const Primitive& interior, double p, const Vector3& n, const IdealGas& gas) {
+  if (velocity(interior).dot(n) >= sound_speed(interior, gas)) return interior;
+  Primitive w = interior;
+  w[4] = p;
+  return w;
+}
+
+Primitive mirror_state(const Primitive& interior, const Vector3& n, double grid_speed) {
+  const Vector3 u = velocity(interior);
+  const Vector3 ub = u - 2.0 * (u.dot(n) - grid_speed) * n;
+  Primitive w = interior;
+  w[1] = ub.x();
+  w[2] = ub.y();
+  w[3] = ub.z();
+  return w;
+}
+
+Primitive no_slip_state(const Primitive& interior, const Vector3& wall_velocity, double t_wall, const IdealGas& gas) {
+  const Vector3 ub = 2.0 * wall_velocity - velocity(interior);
+  Primitive w = interior;
+  w[1] = ub.x();
+  w[2] = ub.y();
+  w[3] = ub.z();
+  if (t_wall > 0.0) {
+    const double ti = temperature(interior, gas);
+    const double tg = std::max(2.0 * t_wall - ti, 0.5 * t_wall);
+    w[0] = interior[4] / (gas.gas_constant * tg);
+  }
+  return w;
+}
+
+}  // namespace bfsi::fluid::fv

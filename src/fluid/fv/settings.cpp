@@ -1,0 +1,210 @@
+// Settings of the finite-volume solver and the [fluid.fv] keys of a case file.
+#include "fluid/fv/settings.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+
+namespace bfsi::fluid::fv {
+
+std::string to_string(TimeScheme scheme) {
+  switch (scheme) {
+    case TimeScheme::explicit_rk3: return "rk3";
+    case TimeScheme::implicit: return "implicit";
+    case TimeScheme::bdf2: return "bdf2";
+  }
+  return "unknown";
+}
+
+TimeScheme parse_time_scheme(const std::string& name) {
+  for (TimeScheme s : {TimeScheme::explicit_rk3, TimeScheme::implicit, TimeScheme::bdf2}) {
+    if (to_string(s) == name) return s;
+  }
+  throw core::InputError(fmt::format("unknown time scheme '{}' (rk3, implicit, bdf2)", name));
+}
+
+std::string to_string(Limiter limiter) {
+  switch (limiter) {
+    case Limiter::none: return "none";
+    case Limiter::barth_jespersen: return "barth_jespersen";
+    case Limiter::venkatakrishnan: return "venkatakrishnan";
+  }
+  return "unknown";
+}
+
+Limiter parse_limiter(const std::string& name) {
+  for (Limiter l : {Limiter::none, Limiter::barth_jespersen, Limiter::venkatakrishnan}) {
+    if (to_string(l) == name) return l;
+  }
+  throw core::InputError(fmt::format("unknown limiter '{}' (none, barth_jespersen, venkatakrishnan)", name));
+}
+
+Vector3 FreeStream::direction() const {
+  const double a = alpha_deg * std::numbers::pi / 180.0, b = beta_deg * std::numbers::pi / 180.0;
+  return Vector3(std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), std::sin(b));
+}
+
+Vector3 FreeStream::lift_direction() const {
+  const double a = alpha_deg * std::numbers::pi / 180.0;
+  return Vector3(-std::sin(a), std::cos(a), 0.0);
+}
+
+Primitive FreeStream::primitive(const IdealGas& gas) const {
+  const double rho = pressure / (gas.gas_constant * temperature);
+  const double speed = mach * std::sqrt(gas.gamma * gas.gas_constant * temperature);
+  const Vector3 u = speed * direction();
+  Primitive w;
+  w << rho, u.x(), u.y(), u.z(), pressure;
+  return w;
+}
+
+void declare_schema(io::Schema& schema) {
+  schema.section("fluid.fv", "Finite-volume compressible flow solver (Euler / laminar Navier-Stokes).");
+  schema.add_string("fluid.fv.flux", "roe").choices({"roe", "hllc", "ausm_up", "rusanov"}).doc("Convective flux");
+  schema.add_real("fluid.fv.entropy_fix", 0.1).range(0.0, 1.0).unit("-")
+      .doc("Roe: Harten's entropy-fix width as a fraction of the speed of sound");
+  schema.add_real("fluid.fv.mach_ref", 0.3).range(1e-4, 1.0).unit("-")
+      .doc("AUSM+-up: reference Mach number of the low-speed scaling (about the free-stream Mach)");
+  schema.add_integer("fluid.fv.order", 2).range(1, 2).doc("Spatial order: 1 or 2 (MUSCL, least-squares gradients)");
+  schema.add_string("fluid.fv.limiter", "venkatakrishnan")
+      .choices({"none", "barth_jespersen", "venkatakrishnan"}).doc("Slope limiter of the reconstruction");
+  schema.add_real("fluid.fv.venkatakrishnan_k", 5.0).positive().unit("-").doc("Venkatakrishnan's constant K");
+  schema.add_bool("fluid.fv.viscous", false).doc("Laminar Navier-Stokes (true) or Euler (false)");
+  schema.add_integer("fluid.fv.threads", 0).range(0, 1024).doc("OpenMP threads; 0: the default");
+
+  schema.section("fluid.fv.gas", "Ideal gas and Sutherland viscosity.");
+  schema.add_real("fluid.fv.gas.gamma", 1.4).range(1.01, 3.0).unit("-").doc("Ratio of specific heats");
+  schema.add_real("fluid.fv.gas.gas_constant", 287.058).positive().unit("J/(kg K)").doc("Specific gas constant");
+  schema.add_real("fluid.fv.gas.prandtl", 0.72).positive().unit("-").doc("Prandtl number");
+  schema.add_real("fluid.fv.gas.mu_ref", 1.716e-5).non_negative().unit("Pa s").doc("Sutherland: viscosity at t_ref");
+  schema.add_real("fluid.fv.gas.t_ref", 273.15).positive().unit("K").doc("Sutherland: reference temperature");
+  schema.add_real("fluid.fv.gas.sutherland", 110.4).non_negative().unit("K").doc("Sutherland's constant S");
+
+  schema.section("fluid.fv.freestream", "Free stream: far-field state and reference of the coefficients.");
+  schema.add_real("fluid.fv.freestream.mach", 0.5).range(0.0, 10.0).unit("-").doc("Mach number");
+  schema.add_real("fluid.fv.freestream.alpha", 0.0).range(-90, 90).unit("deg").doc("Angle of attack (x-y plane)");
+  schema.add_real("fluid.fv.freestream.beta", 0.0).range(-90, 90).unit("deg").doc("Sideslip angle (toward +z)");
+  schema.add_real("fluid.fv.freestream.pressure", 101325.0).positive().unit("Pa").doc("Static pressure");
+  schema.add_real("fluid.fv.freestream.temperature", 288.15).positive().unit("K").doc("Static temperature");
+
+  schema.section("fluid.fv.time", "Time integration and convergence.");
+  schema.add_string("fluid.fv.time.scheme", "implicit").choices({"rk3", "implicit", "bdf2"})
+      .doc("rk3: explicit SSP-RK3; implicit: backward Euler + LU-SGS (steady); bdf2: dual time stepping");
+  schema.add_real("fluid.fv.time.cfl", 5.0).positive().unit("-").doc("CFL number (start of the ramp if implicit)");
+  schema.add_real("fluid.fv.time.cfl_max", 1000.0).positive().unit("-").doc("Implicit: largest CFL number");
+  schema.add_real("fluid.fv.time.cfl_growth", 1.2).range(1.0, 10.0).unit("-").doc("Implicit: CFL factor per iteration");
+  schema.add_integer("fluid.fv.time.first_order_iterations", 0).range(0, 1000000)
+      .doc("Steady: first-order iterations before switching to second order");
+  schema.add_integer("fluid.fv.time.max_iterations", 5000).range(1, 100000000).doc("Steady: most iterations");
+  schema.add_real("fluid.fv.time.tolerance", 1e-8).positive().unit("-")
+      .doc("Steady: stop when the density residual has dropped by this factor");
+  schema.add_real("fluid.fv.time.time_step", 0.0).non_negative().unit("s").doc("Unsteady: physical time step");
+  schema.add_integer("fluid.fv.time.steps", 0).range(0, 100000000).doc("Unsteady: physical steps (0: steady run)");
+  schema.add_integer("fluid.fv.time.inner_iterations", 40).range(1, 100000)
+      .doc("Dual time: most pseudo-time iterations per physical step");
+  schema.add_real("fluid.fv.time.inner_tolerance", 1e-3).positive().unit("-")
+      .doc("Dual time: drop of the unsteady residual that ends a physical step");
+
+  schema.section("fluid.fv.loads", "Forces and moments on wall patches (Eqs. 17-18 of the paper).");
+  schema.add_strings("fluid.fv.loads.patches", {}).doc("Patches to integrate; empty: every wall patch");
+  schema.add_reals("fluid.fv.loads.moment_point", {0.25, 0.0, 0.0}).min_size(3).unit("m").doc("Moment reference point");
+  schema.add_real("fluid.fv.loads.reference_length", 1.0).positive().unit("m").doc("Reference length of C_m");
+  schema.add_real("fluid.fv.loads.reference_area", 1.0).positive().unit("m^2")
+      .doc("Reference area of the coefficients (2D: per unit span, the chord)");
+
+  schema.section("fluid.fv.output", "Output of the flow run.");
+  schema.add_integer("fluid.fv.output.monitor_interval", 10).range(1, 1000000).doc("Iterations between log lines");
+  schema.add_integer("fluid.fv.output.field_interval", 0).range(0, 1000000)
+      .doc("Unsteady: physical steps between VTU fields (0: only the last)");
+
+  io::Schema boundary;
+  boundary.add_string("patch", "").required().doc("Mesh patch name");
+  boundary.add_string("type", "farfield")
+      .choices({"farfield", "inflow_total", "outflow_pressure", "slip_wall", "symmetry", "wall_adiabatic",
+                "wall_isothermal", "dirichlet"})
+      .doc("Boundary condition");
+  boundary.add_real("pressure", 0.0).non_negative().unit("Pa")
+      .doc("outflow_pressure: static pressure; inflow_total: total pressure (0: from the free stream)");
+  boundary.add_real("temperature", 0.0).non_negative().unit("K")
+      .doc("inflow_total: total temperature (0: from the free stream); wall_isothermal: wall temperature");
+  boundary.add_reals("direction", {0.0, 0.0, 0.0}).min_size(3).unit("-")
+      .doc("inflow_total: flow direction (zero: the free-stream direction)");
+  boundary.add_reals("velocity", {0.0, 0.0, 0.0}).min_size(3).unit("m/s").doc("No-slip walls: wall velocity");
+  schema.add_table_array("fluid.fv.boundary", std::move(boundary)).doc("One [[fluid.fv.boundary]] table per patch");
+}
+
+Settings settings_from_case(const io::Case& config) {
+  Settings s;
+  s.flux = parse_flux_scheme(config.string("fluid.fv.flux"));
+  s.flux_options.entropy_fix = config.real("fluid.fv.entropy_fix");
+  s.flux_options.mach_ref = config.real("fluid.fv.mach_ref");
+  s.order = static_cast<int>(config.integer("fluid.fv.order"));
+  s.limiter = parse_limiter(config.string("fluid.fv.limiter"));
+  s.venkatakrishnan_k = config.real("fluid.fv.venkatakrishnan_k");
+  s.viscous = config.boolean("fluid.fv.viscous");
+  s.threads = static_cast<int>(config.integer("fluid.fv.threads"));
+  s.gas.gamma = config.real("fluid.fv.gas.gamma");
+  s.gas.gas_constant = config.real("fluid.fv.gas.gas_constant");
+  s.gas.prandtl = config.real("fluid.fv.gas.prandtl");
+  s.gas.mu_ref = config.real("fluid.fv.gas.mu_ref");
+  s.gas.t_ref = config.real("fluid.fv.gas.t_ref");
+  s.gas.sutherland = config.real("fluid.fv.gas.sutherland");
+  s.freestream.mach = config.real("fluid.fv.freestream.mach");
+  s.freestream.alpha_deg = config.real("fluid.fv.freestream.alpha");
+  s.freestream.beta_deg = config.real("fluid.fv.freestream.beta");
+  s.freestream.pressure = config.real("fluid.fv.freestream.pressure");
+  s.freestream.temperature = config.real("fluid.fv.freestream.temperature");
+  s.scheme = parse_time_scheme(config.string("fluid.fv.time.scheme"));
+  s.cfl = config.real("fluid.fv.time.cfl");
+  s.cfl_max = config.real("fluid.fv.time.cfl_max");
+  s.cfl_growth = config.real("fluid.fv.time.cfl_growth");
+  s.first_order_iterations = static_cast<int>(config.integer("fluid.fv.time.first_order_iterations"));
+  s.max_iterations = static_cast<int>(config.integer("fluid.fv.time.max_iterations"));
+  s.tolerance = config.real("fluid.fv.time.tolerance");
+  s.time_step = config.real("fluid.fv.time.time_step");
+  s.steps = static_cast<int>(config.integer("fluid.fv.time.steps"));
+  s.inner_iterations = static_cast<int>(config.integer("fluid.fv.time.inner_iterations"));
+  s.inner_tolerance = config.real("fluid.fv.time.inner_tolerance");
+  if (s.steps > 0 && s.time_step <= 0.0) {
+    throw core::InputError(config.describe("fluid.fv.time.time_step", "an unsteady run (steps > 0) needs time_step > 0"));
+  }
+  if (s.steps > 0 && s.scheme == TimeScheme::implicit) {
+    throw core::InputError(config.describe("fluid.fv.time.scheme",
+                                           "'implicit' is for steady runs; use 'bdf2' (or 'rk3') with steps > 0"));
+  }
+  if (s.steps == 0 && s.scheme == TimeScheme::bdf2) {
+    throw core::InputError(config.describe("fluid.fv.time.steps", "scheme 'bdf2' needs steps > 0 and time_step"));
+  }
+  s.load_patches = config.strings("fluid.fv.loads.patches");
+  const auto& mp = config.reals("fluid.fv.loads.moment_point");
+  s.moment_point = Vector3(mp[0], mp[1], mp[2]);
+  s.reference_length = config.real("fluid.fv.loads.reference_length");
+  s.reference_area = config.real("fluid.fv.loads.reference_area");
+  s.monitor_interval = static_cast<int>(config.integer("fluid.fv.output.monitor_interval"));
+
+  for (const io::Case& table : config.tables("fluid.fv.boundary")) {
+    BoundarySpec b;
+    b.patch = table.string("patch");
+    b.type = parse_boundary_type(table.string("type"));
+    b.pressure = table.real("pressure");
+    b.temperature = table.real("temperature");
+    const auto& d = table.reals("direction");
+    b.direction = Vector3(d[0], d[1], d[2]);
+    const auto& v = table.reals("velocity");
+    b.wall_velocity = Vector3(v[0], v[1], v[2]);
+    if (b.type == BoundaryType::outflow_pressure && b.pressure <= 0.0) b.pressure = s.freestream.pressure;
+    if (b.type == BoundaryType::wall_isothermal && b.temperature <= 0.0) {
+      throw core::InputError(table.describe("temperature", "wall_isothermal needs temperature > 0"));
+    }
+    if (b.type == BoundaryType::dirichlet) {
+      throw core::InputError(table.describe("type", "'dirichlet' is set by verification programs, not by case files"));
+    }
+    s.boundaries.push_back(b);
+  }
+  return s;
+}
+
+}  // namespace bfsi::fluid::fv

@@ -1,0 +1,86 @@
+// Settings of the finite-volume solver, and the [fluid.fv] keys of a case file that fill them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fluid/fv/boundary.hpp"
+#include "fluid/fv/flux.hpp"
+#include "fluid/fv/gas.hpp"
+#include "fluid/fv/reconstruction.hpp"
+#include "io/schema.hpp"
+
+namespace bfsi::fluid::fv {
+
+enum class TimeScheme {
+  explicit_rk3,  ///< SSP-RK3 (Shu-Osher); local time steps for steady runs, a global one for unsteady
+  implicit,      ///< backward Euler in pseudo-time with LU-SGS (steady runs)
+  bdf2,          ///< dual time stepping: BDF2 in physical time, implicit LU-SGS in pseudo-time
+};
+std::string to_string(TimeScheme scheme);
+TimeScheme parse_time_scheme(const std::string& name);
+
+/// Free-stream state from Mach number, angles, static pressure and temperature. The velocity is
+/// V (cos a cos b, sin a cos b, sin b): alpha turns the flow in the x-y plane.
+struct FreeStream {
+  double mach = 0.5;
+  double alpha_deg = 0.0;
+  double beta_deg = 0.0;
+  double pressure = 101325.0;
+  double temperature = 288.15;
+
+  Primitive primitive(const IdealGas& gas) const;
+  Vector3 direction() const;
+  /// Unit lift direction (-sin a, cos a, 0).
+  Vector3 lift_direction() const;
+};
+
+/// The condition on one patch.
+struct BoundarySpec {
+  std::string patch;
+  BoundaryType type = BoundaryType::farfield;
+  double pressure = 0.0;     ///< outflow: static pressure; inflow: total pressure (Pa)
+  double temperature = 0.0;  ///< inflow: total temperature; isothermal wall: wall temperature (K)
+  Vector3 direction = Vector3::UnitX();  ///< inflow direction
+  Vector3 wall_velocity = Vector3::Zero();
+};
+
+/// Everything the solver needs besides the mesh.
+struct Settings {
+  IdealGas gas;
+  bool viscous = false;
+  FluxScheme flux = FluxScheme::roe;
+  FluxOptions flux_options;
+  int order = 2;  ///< 1: piecewise constant; 2: MUSCL with least-squares gradients
+  Limiter limiter = Limiter::venkatakrishnan;
+  double venkatakrishnan_k = 5.0;
+  FreeStream freestream;
+  std::vector<BoundarySpec> boundaries;
+
+  TimeScheme scheme = TimeScheme::implicit;
+  double cfl = 5.0;               ///< starting CFL number (pseudo-time for implicit schemes)
+  double cfl_max = 1000.0;        ///< implicit: largest CFL of the ramp
+  double cfl_growth = 1.2;        ///< implicit: factor per iteration
+  int first_order_iterations = 0; ///< steady: first-order iterations before the second-order ones
+  int max_iterations = 5000;      ///< steady: pseudo-time iterations
+  double tolerance = 1e-8;        ///< steady: drop of the density residual
+  double time_step = 0.0;         ///< unsteady: physical time step (s)
+  int steps = 0;                  ///< unsteady: physical time steps (0: steady run)
+  int inner_iterations = 40;      ///< dual time: most pseudo-time iterations per physical step
+  double inner_tolerance = 1e-3;  ///< dual time: drop of the unsteady residual per physical step
+  int threads = 0;                ///< 0: OpenMP's default
+
+  std::vector<std::string> load_patches;  ///< empty: every wall patch
+  Vector3 moment_point = Vector3(0.25, 0.0, 0.0);
+  double reference_length = 1.0;  ///< m
+  double reference_area = 1.0;    ///< m^2 (per unit span in 2D: the chord)
+  int monitor_interval = 10;      ///< iterations between log lines
+};
+
+/// Declares the [fluid.fv] keys (and its [[fluid.fv.boundary]] tables).
+void declare_schema(io::Schema& schema);
+
+/// Reads the settings from a validated case; throws core::InputError naming the key on bad values.
+Settings settings_from_case(const io::Case& config);
+
+}  // namespace bfsi::fluid::fv

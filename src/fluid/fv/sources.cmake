@@ -1,0 +1,10 @@
+# The finite-volume solver's part of the fluid library.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+list(APPEND BFSI_FLUID_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/flux.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/boundary.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/settings.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/solver.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/vtu.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/exact_riemann.cpp)
+list(APPEND BFSI_FLUID_DEPS OpenMP::OpenMP_CXX)
