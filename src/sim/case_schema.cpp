@@ -3,6 +3,7 @@
 
 #include "fluid/fluid_schema.hpp"
 #include "sim/scenario.hpp"
+#include "structure/strip_case.hpp"
 
 namespace bfsi::sim {
 
@@ -17,6 +18,7 @@ io::Schema case_schema() {
     schema.add_string("case.scenario", names.front()).choices(names).doc("Kind of simulation `bfsi run` performs");
   }
   // Each part declares its own sections next to the code that reads them.
+  structure::declare_schema(schema);
   fluid::declare_schema(schema);
   return schema;
 }

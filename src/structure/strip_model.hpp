@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/types.hpp"
 
 namespace bfsi::structure {
@@ -25,6 +26,11 @@ struct BaseMotion {
 struct StripLoads {
   std::vector<double> tangential;  ///< along root-frame x (N/m)
   std::vector<double> normal;      ///< along root-frame y (N/m)
+  /// Follower load per unit length along the deformed strip's normal k x t (N/m), at the stations;
+  /// empty: none. The linear models apply it along y (its small-rotation direction).
+  std::vector<double> pressure = {};
+  /// Point force at the free end, root-frame components (N): tests and static checks.
+  Vector2 tip_force = Vector2::Zero();
 };
 
 /// The force and moment the strip exerts on the body at the clamp, root-frame components; the
@@ -49,6 +55,11 @@ public:
   virtual void solve(double dt, const StripLoads& loads, const BaseMotion& base) = 0;
   /// Makes the last solve() the accepted state.
   virtual void accept() = 0;
+  /// Replaces the accepted state by the static equilibrium under `loads` and a steady base motion
+  /// (constant acceleration and rate, zero angular acceleration): a deflected start, a trim state.
+  virtual void solve_static(const StripLoads& /*loads*/, const BaseMotion& /*base*/) {
+    throw core::LogicError(name() + ": solve_static is not implemented");
+  }
 
   /// Deformed positions of the stations in the root frame, after the last solve() (or the accepted
   /// state if none since accept()).

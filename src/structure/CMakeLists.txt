@@ -1,0 +1,3 @@
+bfsi_add_library(structure
+  SOURCES strip_config.cpp quadrature.cpp cantilever_modes.cpp modal_step.cpp modal_strip.cpp strip_case.cpp
+  DEPS bfsi_io)

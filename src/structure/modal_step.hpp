@@ -1,0 +1,45 @@
+// One time step of a single modal equation  x'' + c x' + k x = q(t): the exact propagator for q
+// linear over the step (the closed form of Eq. 15 with damping) and generalized-alpha.
+#pragma once
+
+namespace bfsi::structure {
+
+/// Displacement, velocity and acceleration of one modal coordinate.
+struct ModalValue {
+  double x = 0.0;
+  double v = 0.0;
+  double a = 0.0;
+};
+
+/// Coefficients of the exact step over h for q(t) = q0 (1 - t/h) + q1 t/h:
+///   x1 = xx x0 + xv v0 + xq0 q0 + xq1 q1,   v1 = vx x0 + vv v0 + vq0 q0 + vq1 q1.
+/// Valid for any real k (k <= 0 arises when the centripetal term exceeds the stiffness) and c.
+struct ExactStepCoefficients {
+  double xx = 1, xv = 0, xq0 = 0, xq1 = 0;
+  double vx = 0, vv = 1, vq0 = 0, vq1 = 0;
+};
+
+/// The exact coefficients: closed form e^{Ah} and the particular solution of a linear load when
+/// |k| h^2 is not small, else the Van Loan exponential of the augmented 4x4 system by scaling and
+/// squaring of its Taylor series (no division by k).
+ExactStepCoefficients exact_step_coefficients(double k, double c, double h);
+/// The series path alone (for tests of the closed form).
+ExactStepCoefficients exact_step_coefficients_series(double k, double c, double h);
+
+/// Applies the coefficients; the acceleration at the end is q1 - c v1 - k x1.
+ModalValue exact_step(const ExactStepCoefficients& coefficients, const ModalValue& start, double q0, double q1,
+                      double k, double c);
+
+/// Chung-Hulbert generalized-alpha parameters; rho_infinity = 1 gives alpha_m = alpha_f = 1/2 (the
+/// midpoint form of the trapezoidal rule); `newmark` gives alpha_m = alpha_f = 0, beta 1/4, gamma 1/2.
+struct GeneralizedAlpha {
+  double alpha_m = 0.0, alpha_f = 0.0, beta = 0.25, gamma = 0.5;
+  static GeneralizedAlpha from_rho_infinity(double rho_infinity);
+  static GeneralizedAlpha newmark();
+};
+
+/// One generalized-alpha step of the scalar equation with loads q0 at t_n and q1 at t_{n+1}.
+ModalValue generalized_alpha_step(const GeneralizedAlpha& method, const ModalValue& start, double q0, double q1,
+                                  double k, double c, double h);
+
+}  // namespace bfsi::structure

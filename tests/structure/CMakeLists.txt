@@ -1,0 +1,6 @@
+# Strip structure: unit tests (modes, integrators, the models behind the interface) and
+# verification against closed forms and published elastica values.
+bfsi_add_test(test_structure
+  SOURCES test_modes.cpp test_modal_step.cpp test_modal_strip.cpp
+  DEPS bfsi_structure
+  LABELS unit)
