@@ -98,7 +98,7 @@ Solver::Solver(const mesh::Mesh& mesh, Settings settings)
     for (std::size_t k = 0; k < faces.size(); ++k) {
       const Index f = faces[k];
       const Index other = signs[k] > 0 ? mesh_.neighbour(f) : mesh_.owner(f);
-      const Vector3 d = (other >= 0 ? mesh_.cell_centre(other) : mesh_.face_centre(f)) - mesh_.cell_centre(c);
+      const Vector3 d = (other >= 0 ? mesh_.cell_centre(other) : boundary_point(f)) - mesh_.cell_centre(c);
       m += d * d.transpose() / d.squaredNorm();
     }
     if (mesh_.dim() == 2) {
@@ -193,6 +193,19 @@ Primitive Solver::ghost(Index f, const Primitive& inside, double t) const {
   return inside;
 }
 
+Vector3 Solver::boundary_point(Index f) const {
+  // Walls and symmetry planes: the ghost state lives at the mirror image of the cell centre, so that
+  // it carries no tangential offset; other conditions give the state on the face itself.
+  const BoundaryType type = face_bc_[static_cast<std::size_t>(f - mesh_.n_interior_faces())].type;
+  const Vector3& xf = mesh_.face_centre(f);
+  if (type == BoundaryType::slip_wall || type == BoundaryType::symmetry || is_no_slip(type)) {
+    const Vector3 xc = mesh_.cell_centre(mesh_.owner(f));
+    const Vector3 n = mesh_.face_area(f) / mesh_.face_area_magnitude(f);
+    return xc + 2.0 * (xf - xc).dot(n) * n;
+  }
+  return xf;
+}
+
 Primitive Solver::boundary_value(Index f, const Primitive& inside, double t) const {
   const FaceBc& bc = face_bc_[static_cast<std::size_t>(f - mesh_.n_interior_faces())];
   switch (bc.type) {
@@ -231,8 +244,8 @@ void Solver::compute_gradients(double t) {
         d = mesh_.cell_centre(other) - mesh_.cell_centre(c);
         dw = gather_w(other) - wc;
       } else {
-        d = mesh_.face_centre(f) - mesh_.cell_centre(c);
-        dw = boundary_value(f, wc, t) - wc;
+        d = boundary_point(f) - mesh_.cell_centre(c);
+        dw = ghost(f, wc, t) - wc;
       }
       b += dw * d.transpose() / d.squaredNorm();
     }
@@ -264,7 +277,7 @@ void Solver::compute_limiters(double t) {
     for (std::size_t k = 0; k < faces.size(); ++k) {
       const Index f = faces[k];
       const Index other = signs[k] > 0 ? mesh_.neighbour(f) : mesh_.owner(f);
-      const Primitive wo = other >= 0 ? gather_w(other) : boundary_value(f, wc, t);
+      const Primitive wo = other >= 0 ? gather_w(other) : ghost(f, wc, t);
       wmax = wmax.cwiseMax(wo);
       wmin = wmin.cwiseMin(wo);
     }

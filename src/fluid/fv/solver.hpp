@@ -124,6 +124,9 @@ private:
   void compute_limiters(double t);
   Primitive reconstruct(Index c, const Vector3& x) const;
   Primitive ghost(Index f, const Primitive& inside, double t) const;
+  /// Where the boundary state of face f sits for the least-squares gradient and the limiter.
+  Vector3 boundary_point(Index f) const;
+  /// The state on the boundary face itself (viscous face gradients).
   Primitive boundary_value(Index f, const Primitive& inside, double t) const;
   void compute_fluxes(double t);
   void local_time_steps(double cfl, double physical_dt_factor);
