@@ -7,6 +7,7 @@
 #include "core/log.hpp"
 #include "structure/cantilever_modes.hpp"
 #include "structure/modal_strip.hpp"
+#include "structure/nonlinear_strip.hpp"
 
 namespace bfsi::structure {
 
@@ -96,7 +97,7 @@ std::unique_ptr<StripModel> make_strip_model(const StripConfig& config) {
   config.validate();
   std::unique_ptr<StripModel> model;
   if (config.model == StripModelKind::nonlinear) {
-    throw core::InputError("strip.model = \"nonlinear\" is not available yet in this build");
+    model = std::make_unique<NonlinearStrip>(config);
   } else {
     ModalOptions options;
     options.integrator = config.integrator;

@@ -80,11 +80,13 @@ public:
   // velocity relative to the root frame of each point,
   /// S = integral of rhoA r ds (kg m)
   virtual Vector2 first_moment_of_mass() const = 0;
-  /// J = integral of rhoA |r|^2 ds (kg m^2), about the root
+  /// J = integral of rhoA |r|^2 ds (kg m^2), about the root (plus the integral of the sections'
+  /// rotary inertia rhoI for a model that keeps it: the nonlinear beam)
   virtual double moment_of_inertia_about_root() const = 0;
   /// p_rel = integral of rhoA v_rel ds (kg m/s)
   virtual Vector2 relative_linear_momentum() const = 0;
-  /// h_rel = integral of rhoA (r x v_rel)_z ds (kg m^2/s), about the root
+  /// h_rel = integral of rhoA (r x v_rel)_z ds (kg m^2/s), about the root (plus that of rhoI
+  /// theta' for a model with rotary inertia)
   virtual double relative_angular_momentum() const = 0;
 };
 
