@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "core/types.hpp"
-#include "structure/strip_model.hpp"
 
 namespace bfsi::fluid {
 
@@ -21,23 +20,19 @@ struct BodyState {
   double pitch_rate = 0.0;                ///< rad/s
 };
 
-/// The shape and motion of one strip, in the inertial frame.
+/// The shape and motion of one strip, inertial frame.
 struct StripState {
-  Vector2 root_position = Vector2::Zero();
-  Vector2 root_velocity = Vector2::Zero();  ///< relative to still air, on top of the flight speed
-  double root_angle = 0.0;                  ///< angle of the strip's root-frame x axis from +X (rad)
-  double root_rate = 0.0;                   ///< rate of the root frame (rad/s)
-  double width = 0.0;                       ///< m
-  std::vector<double> stations;             ///< arc length from the root (m)
-  std::vector<Vector2> positions;           ///< deformed stations, root frame
-  std::vector<Vector2> velocities;          ///< relative to the root frame
+  double width = 0.0;              ///< m
+  std::vector<double> stations;    ///< arc length from the root (m)
+  std::vector<Vector2> positions;  ///< of the stations (m)
+  std::vector<Vector2> velocities; ///< of the stations, relative to still air on top of the flight (m/s)
 };
 
 /// Loads of one fluid solve.
 struct FluidLoads {
   Vector2 body_force = Vector2::Zero();  ///< on the body alone, inertial frame (N)
   double body_moment = 0.0;              ///< on the body alone, about the CG, +Z (N m)
-  std::vector<structure::StripLoads> strips;  ///< per strip, at its stations, root-frame components
+  std::vector<std::vector<Vector2>> strips;  ///< per strip, load per unit length at its stations (N/m)
   // Diagnostics of the body alone, body axes: axial (aft positive), normal (up), moment about the CG.
   double incidence = 0.0;  ///< rad
   double c_axial = 0.0;

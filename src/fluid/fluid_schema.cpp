@@ -13,4 +13,17 @@ void declare_schema(io::Schema& schema) {
   quasi_steady::declare_schema(schema);
 }
 
+std::unique_ptr<FluidModel> make_fluid_model(const io::Case& config, double cg_from_nose) {
+  const std::string& model = config.string("fluid.model");
+  if (model == "none") return std::make_unique<NoFluid>();
+  return std::make_unique<quasi_steady::QuasiSteady>(quasi_steady::config_from_case(config, cg_from_nose));
+}
+
+FluidLoads NoFluid::solve(double, double, const BodyState& body, const std::vector<StripState>& strips) {
+  FluidLoads loads;
+  loads.incidence = body.pitch;
+  for (const auto& strip : strips) loads.strips.emplace_back(strip.stations.size(), Vector2::Zero());
+  return loads;
+}
+
 }  // namespace bfsi::fluid

@@ -19,14 +19,14 @@ QuasiSteadyConfig default_config(double cg = 0.1) {
   return config_from_case(c, cg);
 }
 
+/// A straight strip from the origin at `angle` from +X, at rest in the flight frame.
 StripState straight_strip(double length, double width, int n, double angle) {
   StripState s;
-  s.root_angle = angle;
   s.width = width;
   for (int i = 0; i < n; ++i) {
     const double x = length * i / (n - 1);
     s.stations.push_back(x);
-    s.positions.emplace_back(x, 0.0);
+    s.positions.emplace_back(x * std::cos(angle), x * std::sin(angle));
     s.velocities.emplace_back(0.0, 0.0);
   }
   return s;
@@ -88,14 +88,14 @@ TEST(QuasiSteady, PrandtlGlauertScalesNormalForce) {
 
 TEST(QuasiSteady, AlignedStripFeelsOnlyDragAlongItself) {
   const QuasiSteady model(default_config());
-  // Root frame x along the flow (-X points aft for a body flying along +X): angle pi.
+  // Along the flow: aft of a body flying along +X is -X.
   const StripState strip = straight_strip(0.45, 0.02, 46, std::numbers::pi);
   const auto loads = model.strip_loads(strip);
   double drag = 0.0;
   for (std::size_t i = 0; i + 1 < strip.stations.size(); ++i) {
-    EXPECT_NEAR(loads.normal[i], 0.0, 1e-12);
-    EXPECT_GT(loads.tangential[i], 0.0);  // pulls the strip aft, away from the body
-    drag += 0.5 * (loads.tangential[i] + loads.tangential[i + 1]) * (strip.stations[i + 1] - strip.stations[i]);
+    EXPECT_NEAR(loads[i].y(), 0.0, 1e-9);
+    EXPECT_LT(loads[i].x(), 0.0);  // pulls the strip aft, away from the body
+    drag -= 0.5 * (loads[i].x() + loads[i + 1].x()) * (strip.stations[i + 1] - strip.stations[i]);
   }
   // The strip raises the axial coefficient by about the paper's Table 1 increment, 1.35 - 1.04.
   const double delta_ca = drag / (model.dynamic_pressure() * 7.853981633974483e-3);
@@ -107,16 +107,16 @@ TEST(QuasiSteady, InclinedStripIsPushedTowardTheFlow) {
   // Strip pointing aft but 10 degrees below the flow (a body pitched nose-up by 10 degrees).
   const StripState strip = straight_strip(0.45, 0.02, 10, std::numbers::pi + 10 * kDeg);
   const auto loads = model.strip_loads(strip);
-  // Root frame y = z cross x points down here; the crossflow pushes the strip up (-y), toward the flow.
-  for (std::size_t i = 0; i < strip.stations.size(); ++i) EXPECT_LT(loads.normal[i], 0.0);
+  // The crossflow pushes the strip up, toward alignment with the flow.
+  for (std::size_t i = 0; i < strip.stations.size(); ++i) EXPECT_GT(loads[i].y(), 0.0);
 }
 
 TEST(QuasiSteady, MovingStripIsDamped) {
   const QuasiSteady model(default_config());
   StripState strip = straight_strip(0.45, 0.02, 10, std::numbers::pi);
-  for (auto& v : strip.velocities) v = Vector2(0.0, 5.0);  // moving along +y relative to the root
+  for (auto& v : strip.velocities) v = Vector2(0.0, 5.0);  // moving up
   const auto loads = model.strip_loads(strip);
-  for (std::size_t i = 0; i < strip.stations.size(); ++i) EXPECT_LT(loads.normal[i], 0.0);
+  for (std::size_t i = 0; i < strip.stations.size(); ++i) EXPECT_LT(loads[i].y(), 0.0);
 }
 
 }  // namespace

@@ -8,18 +8,6 @@
 #include "core/error.hpp"
 
 namespace bfsi::fluid::quasi_steady {
-namespace {
-
-Matrix2 rotation(double angle) {
-  Matrix2 r;
-  r << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
-  return r;
-}
-
-Vector2 cross_z(double omega, const Vector2& r) { return {-omega * r.y(), omega * r.x()}; }
-
-}  // namespace
-
 double FlowConfig::speed_of_sound() const { return std::sqrt(gamma * gas_constant * temperature); }
 
 double FlowConfig::viscosity() const {
@@ -52,44 +40,31 @@ double QuasiSteady::friction_coefficient(double length) const {
   return 0.074 * std::pow(std::max(reynolds, 1.0), -0.2);
 }
 
-structure::StripLoads QuasiSteady::strip_loads(const StripState& strip) const {
+std::vector<Vector2> QuasiSteady::strip_loads(const StripState& strip) const {
   const std::size_t n = strip.stations.size();
   if (strip.positions.size() != n || strip.velocities.size() != n) {
     throw core::LogicError("quasi_steady: strip positions and velocities differ from its stations");
   }
-  structure::StripLoads loads;
-  loads.tangential.assign(n, 0.0);
-  loads.normal.assign(n, 0.0);
+  std::vector<Vector2> loads(n, Vector2::Zero());
   if (n < 2) return loads;
   const auto& s = config_.strip;
   const double rho = config_.flow.density;
-  const double width = strip.width;
-  const double length = strip.stations.back();
-  const double tangential_coefficient = 2.0 * friction_coefficient(length) + s.flutter_drag;
-  const Matrix2 to_inertial = rotation(strip.root_angle);
+  const double tangential_coefficient = 2.0 * friction_coefficient(strip.stations.back()) + s.flutter_drag;
 
   for (std::size_t i = 0; i < n; ++i) {
-    // Local tangent of the deformed strip, by differences of neighbouring stations (root frame).
+    // Local tangent of the deformed strip, by differences of neighbouring stations.
     const std::size_t lo = i == 0 ? 0 : i - 1, hi = i + 1 == n ? n - 1 : i + 1;
     Vector2 tangent = strip.positions[hi] - strip.positions[lo];
-    if (tangent.norm() < 1e-300) tangent = Vector2::UnitX();
+    if (tangent.norm() < 1e-300) continue;
     tangent.normalize();
     const Vector2 normal(-tangent.y(), tangent.x());
-
-    // Velocity of the material point relative to still air, inertial frame.
-    const Vector2 arm = to_inertial * strip.positions[i];
-    const Vector2 point_velocity = strip.root_velocity + cross_z(strip.root_rate, arm) + to_inertial * strip.velocities[i];
-    // Air in the body's frame of flight, slowed in the base wake.
+    // Air in the body's frame of flight, slowed in the base wake, relative to the material point.
     const double deficit = s.wake_length > 0 ? s.wake_deficit * std::exp(-strip.stations[i] / s.wake_length) : 0.0;
-    const Vector2 air = free_stream(speed_ * (1.0 - deficit));
-    const Vector2 relative = to_inertial.transpose() * (air - point_velocity);  // root frame
-
+    const Vector2 relative = free_stream(speed_ * (1.0 - deficit)) - strip.velocities[i];
     const double u_t = relative.dot(tangent), u_n = relative.dot(normal);
     // Resistive force per unit length: crossflow drag along the normal, friction + flutter drag along the strip.
-    const Vector2 force = 0.5 * rho * width * (s.cd_normal * std::abs(u_n) * u_n * normal +
-                                               tangential_coefficient * std::abs(u_t) * u_t * tangent);
-    loads.tangential[i] = force.x();
-    loads.normal[i] = force.y();
+    loads[i] = 0.5 * rho * strip.width *
+               (s.cd_normal * std::abs(u_n) * u_n * normal + tangential_coefficient * std::abs(u_t) * u_t * tangent);
   }
   return loads;
 }

@@ -65,8 +65,8 @@ public:
 
   /// Coefficients of the body alone at incidence `alpha` (rad), pitch rate zero: {C_A, C_N, C_m(CG)}.
   Vector3 body_coefficients(double alpha) const;
-  /// Loads per unit length on one strip (root-frame components).
-  structure::StripLoads strip_loads(const StripState& strip) const;
+  /// Loads per unit length on one strip at its stations, inertial frame (N/m).
+  std::vector<Vector2> strip_loads(const StripState& strip) const;
   /// Skin-friction coefficient per face used for a strip of length `length`.
   double friction_coefficient(double length) const;
   const QuasiSteadyConfig& config() const { return config_; }
