@@ -32,7 +32,7 @@ void declare_schema(io::Schema& schema) {
       .doc("6dof: body-axis rates [p, q, r] at t = 0 (empty: [0, 0, initial_pitch_rate])");
   schema.add_bool("body.gravity", false).doc("Weight on body and strips (pitch: carried by the pivot)");
   schema.add_reals("body.gravity_vector", {0.0, -9.80665, 0.0}).unit("m/s^2").doc("Gravity acceleration, inertial");
-  schema.add_real("body.tolerance", 1e-12).positive().doc("Body-strip step: Newton tolerance on the accelerations (relative)");
+  schema.add_real("body.tolerance", 1e-14).positive().doc("Body-strip step: Newton tolerance on the accelerations (relative)");
   schema.add_integer("body.max_iterations", 30).range(1, 1000).doc("Body-strip step: most Newton iterations");
   io::Schema clamp;
   clamp.add_reals("point", {-0.2, 0.0}).min_size(2).unit("m").doc("Clamp point from the CG, body axes [x, y]");

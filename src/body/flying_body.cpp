@@ -94,8 +94,7 @@ FlyingBody::FlyingBody(RigidBody body, std::vector<Clamp> clamps,
   loads_n_.body = body_.accepted_loads();
   for (const auto& strip : strips_) loads_n_.strips.push_back(zero_loads(*strip));
   loads_trial_ = loads_n_;
-  external_n_ = external_resultants(body_.accepted_state(), loads_n_.body, loads_n_.strips);
-  invariants_n_ = invariants_of(body_.accepted_state());
+  start_accelerations();
 }
 
 void FlyingBody::set_accepted_loads(const FlyingBodyLoads& loads) {
@@ -107,8 +106,65 @@ void FlyingBody::set_accepted_loads(const FlyingBodyLoads& loads) {
                core::LogicError("FlyingBody::set_accepted_loads: one StripLoads per strip"));
   body_.set_accepted_loads(loads_n_.body);
   loads_trial_ = loads_n_;
-  external_n_ = external_resultants(body_.accepted_state(), loads_n_.body, loads_n_.strips);
+  start_accelerations();
+}
+
+void FlyingBody::start_accelerations() {
+  // Accelerations at t0 consistent with the strips' reactions: m_b a = F + m_b g + sum R_j,
+  // I_b alpha = M + sum (M_j + c_j x R_j), each R_j from a strip solve over a vanishing step
+  // (its inertia answers the base acceleration at once); nothing is accepted. Without this the
+  // trapezoidal rule would carry a spurious alternating acceleration from the start.
+  external_n_ = external_resultants(body_.accepted_state(), loads_n_);
   invariants_n_ = invariants_of(body_.accepted_state());
+  fresh_ = true;
+  if (strips_.empty()) return;
+  const BodyState& s0 = body_.accepted_state();
+  const double epsilon = 1e-7;
+  const Vector2 gravity = body_.gravity().head<2>();
+  const double rate = s0.angular_velocity.z();
+  const Matrix2 body_rotation = rotation2(s0.pitch);
+  const auto balance = [&](const Eigen::VectorXd& x) {
+    const Vector2 cg_acceleration = n_unknowns_ == 3 ? Vector2(x(0), x(1)) : Vector2::Zero();
+    const double alpha = x(n_unknowns_ - 1);
+    Vector2 force = loads_n_.body.force.head<2>() + body_.properties().mass * gravity;
+    double moment = loads_n_.body.moment.z();
+    for (std::size_t j = 0; j < strips_.size(); ++j) {
+      const Vector2 arm = body_rotation * clamps_[j].point;
+      const Matrix2 root_rotation = rotation2(s0.pitch + clamps_[j].direction);
+      structure::BaseMotion base;
+      base.acceleration = root_rotation.transpose() * (cg_acceleration + alpha * perp(arm) - rate * rate * arm - gravity);
+      base.angular_velocity = rate;
+      base.angular_acceleration = alpha;
+      strips_[j]->solve(epsilon, root_frame_loads(j, s0, loads_n_), base);
+      const structure::RootReaction reaction = strips_[j]->root_reaction();
+      const Vector2 reaction_force = root_rotation * reaction.force;
+      force += reaction_force;
+      moment += reaction.moment + cross2(arm, reaction_force);
+    }
+    Eigen::VectorXd balanced(n_unknowns_);
+    if (n_unknowns_ == 3) balanced.head<2>() = force / body_.properties().mass;
+    balanced(n_unknowns_ - 1) = moment / body_.properties().inertia(2, 2);
+    return Eigen::VectorXd(x - balanced);
+  };
+  // The balance is affine in the accelerations: one Newton step with a difference Jacobian, twice.
+  Eigen::VectorXd x(n_unknowns_);
+  if (n_unknowns_ == 3) x.head<2>() = s0.acceleration.head<2>();
+  x(n_unknowns_ - 1) = s0.angular_acceleration.z();
+  for (int pass = 0; pass < 2; ++pass) {
+    const Eigen::VectorXd r = balance(x);
+    Eigen::MatrixXd jacobian(n_unknowns_, n_unknowns_);
+    for (int i = 0; i < n_unknowns_; ++i) {
+      Eigen::VectorXd shifted = x;
+      const double h = 1e-3 * std::max(x.lpNorm<Eigen::Infinity>(), 1.0);
+      shifted(i) += h;
+      jacobian.col(i) = (balance(shifted) - r) / h;
+    }
+    x -= jacobian.partialPivLu().solve(r);
+  }
+  const Vector3 linear = n_unknowns_ == 3 ? Vector3(x(0), x(1), 0.0) : Vector3::Zero();
+  body_.set_accepted_accelerations(linear, Vector3(0.0, 0.0, x(n_unknowns_ - 1)));
+  // The strips now hold the trial state of the vanishing step; the accepted invariants were taken
+  // before it, and accept() before the next solve() commits nothing.
 }
 
 FlyingBody::Kinematics FlyingBody::kinematics_from(const Eigen::VectorXd& accelerations, double dt) const {
@@ -129,8 +185,22 @@ FlyingBody::Kinematics FlyingBody::kinematics_from(const Eigen::VectorXd& accele
   return k;
 }
 
-FlyingBody::Resultants FlyingBody::external_resultants(const BodyState& state, const BodyLoads& body_loads,
-                                                       const std::vector<structure::StripLoads>& strip_loads) const {
+structure::StripLoads FlyingBody::root_frame_loads(std::size_t j, const BodyState& state,
+                                                   const FlyingBodyLoads& loads) const {
+  structure::StripLoads local = loads.strips.at(j);
+  if (!loads.strip_loads_inertial) return local;
+  const Matrix2 to_root = rotation2(state.pitch + clamps_[j].direction).transpose();
+  for (std::size_t i = 0; i < local.tangential.size(); ++i) {
+    const Vector2 f = to_root * Vector2(local.tangential[i], local.normal[i]);
+    local.tangential[i] = f.x();
+    local.normal[i] = f.y();
+  }
+  local.tip_force = to_root * local.tip_force;
+  return local;
+}
+
+FlyingBody::Resultants FlyingBody::external_resultants(const BodyState& state, const FlyingBodyLoads& loads) const {
+  const BodyLoads& body_loads = loads.body;
   // Fluid loads on body and strips and the weight of everything: total force and moment about the
   // inertial origin.
   Resultants total;
@@ -144,7 +214,8 @@ FlyingBody::Resultants FlyingBody::external_resultants(const BodyState& state, c
     const structure::StripModel& strip = *strips_[j];
     const Vector2 root = x + body_rotation * clamps_[j].point;
     const Matrix2 root_rotation = rotation2(state.pitch + clamps_[j].direction);
-    const structure::RootReaction fluid = integrate_strip_loads(strip.stations(), strip.positions(), strip_loads.at(j));
+    const structure::RootReaction fluid =
+        integrate_strip_loads(strip.stations(), strip.positions(), root_frame_loads(j, state, loads));
     const Vector2 fluid_force = root_rotation * fluid.force;
     const Vector2 weight = strip.mass() * gravity;
     const Vector2 centre = root + root_rotation * strip.first_moment_of_mass() / strip.mass();
@@ -223,9 +294,9 @@ Eigen::VectorXd FlyingBody::evaluate(const Eigen::VectorXd& accelerations, doubl
     base.acceleration = rotation2(s1.pitch + clamps_[j].direction).transpose() * (root_acceleration - gravity);
     base.angular_velocity = rate;
     base.angular_acceleration = alpha;
-    strips_[j]->solve(dt, loads.strips[j], base);
+    strips_[j]->solve(dt, root_frame_loads(j, s1, loads), base);
   }
-  const Resultants external = external_resultants(s1, loads.body, loads.strips);
+  const Resultants external = external_resultants(s1, loads);
   Vector2 strips_momentum = Vector2::Zero();
   double strips_angular = 0.0;
   for (std::size_t j = 0; j < strips_.size(); ++j) {
@@ -240,10 +311,13 @@ Eigen::VectorXd FlyingBody::evaluate(const Eigen::VectorXd& accelerations, doubl
   if (body_.motion() == BodyMotion::planar) {
     const Vector2 momentum = invariants_n_.linear_momentum + 0.5 * dt * (external_n_.force + external.force);
     velocity = (momentum - strips_momentum) / body_mass;
+    velocity_scale_ = std::max(momentum.norm(), strips_momentum.norm()) / body_mass;
     balanced.head<2>() = 2.0 * (velocity - s0.velocity.head<2>()) / dt - s0.acceleration.head<2>();
   }
   const double angular = invariants_n_.angular_momentum + 0.5 * dt * (external_n_.moment + external.moment);
-  const double body_rate = (angular - strips_angular - body_mass * cross2(moment_arm(s1), velocity)) / inertia;
+  const double orbital = body_mass * cross2(moment_arm(s1), velocity);
+  const double body_rate = (angular - strips_angular - orbital) / inertia;
+  rate_scale_ = std::max({std::abs(angular), std::abs(strips_angular), std::abs(orbital)}) / inertia;
   balanced(n_unknowns_ - 1) = 2.0 * (body_rate - s0.angular_velocity.z()) / dt - s0.angular_acceleration.z();
   return balanced;
 }
@@ -267,17 +341,14 @@ void FlyingBody::solve(double dt, const FlyingBodyLoads& loads_in) {
   const auto residual_of = [&](const Eigen::VectorXd& trial) -> Eigen::VectorXd {
     return trial - evaluate(trial, dt, loads);
   };
-  // The residual measured as a velocity error, dt/2 (a - a_balanced), relative to the speeds of the
-  // step (translation and rotation separately): free of the cancellation in 2 (v1 - v0) / dt.
-  const auto size_of = [&](const Eigen::VectorXd& residual, const Eigen::VectorXd& trial) {
-    const Kinematics k = kinematics_from(trial, dt);
+  // The residual measured as a velocity error, dt/2 (a - a_balanced), relative to the momenta the
+  // balance adds up (divided by the body's mass or inertia): the scale of its round-off.
+  const auto size_of = [&](const Eigen::VectorXd& residual, const Eigen::VectorXd&) {
     double worst = 0.0;
     if (n_unknowns_ == 3) {
-      const double speed = std::max({s0.velocity.norm(), k.state.velocity.norm(), 1e-300});
-      worst = 0.5 * dt * residual.head<2>().lpNorm<Eigen::Infinity>() / speed;
+      worst = 0.5 * dt * residual.head<2>().lpNorm<Eigen::Infinity>() / std::max(velocity_scale_, 1e-300);
     }
-    const double rate = std::max({std::abs(s0.angular_velocity.z()), std::abs(k.state.angular_velocity.z()), 1e-300});
-    return std::max(worst, 0.5 * dt * std::abs(residual(n_unknowns_ - 1)) / rate);
+    return std::max(worst, 0.5 * dt * std::abs(residual(n_unknowns_ - 1)) / std::max(rate_scale_, 1e-300));
   };
   Eigen::VectorXd residual = residual_of(x);
   double relative = size_of(residual, x);
@@ -319,17 +390,20 @@ void FlyingBody::solve(double dt, const FlyingBodyLoads& loads_in) {
   const Kinematics k = kinematics_from(x, dt);
   body_.set_trial(k.state, loads.body);
   loads_trial_ = loads;
+  fresh_ = false;
 }
 
 void FlyingBody::accept() {
+  if (fresh_) return;  // no solve() since the last accept: nothing to commit
+  fresh_ = true;
   body_.accept();
   for (auto& strip : strips_) strip->accept();
   loads_n_ = loads_trial_;
-  external_n_ = external_resultants(body_.accepted_state(), loads_n_.body, loads_n_.strips);
+  external_n_ = external_resultants(body_.accepted_state(), loads_n_);
   invariants_n_ = invariants_of(body_.accepted_state());
 }
 
-SystemInvariants FlyingBody::invariants() const { return invariants_of(body_.state()); }
+SystemInvariants FlyingBody::invariants() const { return fresh_ ? invariants_n_ : invariants_of(body_.state()); }
 
 Vector2 FlyingBody::root_position(std::size_t j) const {
   const BodyState& s = body_.state();

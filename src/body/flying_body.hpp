@@ -19,7 +19,10 @@ struct Clamp {
 /// Loads on the flying body at one instant (t_{n+1} in solve()).
 struct FlyingBodyLoads {
   BodyLoads body;                                ///< fluid force and moment about the CG on the body, inertial
-  std::vector<structure::StripLoads> strips;     ///< fluid loads per strip at its stations, root frame (may be empty: none)
+  std::vector<structure::StripLoads> strips;     ///< fluid loads per strip at its stations (may be empty: none)
+  /// true: the strips' `tangential` / `normal` are inertial x / y components, turned into each
+  /// strip's root frame at the step's own (implicit) attitude; false: root-frame components.
+  bool strip_loads_inertial = false;
 };
 
 /// Inertial-frame momenta and energy of body + strips.
@@ -34,7 +37,7 @@ struct SystemInvariants {
 
 /// Settings of the implicit body-strip step.
 struct FlyingBodySettings {
-  double tolerance = 1e-12;  ///< Newton: |residual| <= tolerance * acceleration scale
+  double tolerance = 1e-14;  ///< Newton: |residual| <= tolerance * acceleration scale
   int max_iterations = 30;
 };
 
@@ -90,9 +93,10 @@ private:
   };
   Kinematics kinematics_from(const Eigen::VectorXd& accelerations, double dt) const;
   Eigen::VectorXd evaluate(const Eigen::VectorXd& accelerations, double dt, const FlyingBodyLoads& loads);
-  Resultants external_resultants(const BodyState& state, const BodyLoads& body_loads,
-                                 const std::vector<structure::StripLoads>& strip_loads) const;
+  Resultants external_resultants(const BodyState& state, const FlyingBodyLoads& loads) const;
+  structure::StripLoads root_frame_loads(std::size_t j, const BodyState& state, const FlyingBodyLoads& loads) const;
   SystemInvariants invariants_of(const BodyState& state) const;
+  void start_accelerations();
   Vector2 moment_arm(const BodyState& state) const;
   Vector2 strip_momentum(std::size_t j, const BodyState& state, double* angular_momentum_about_origin) const;
 
@@ -105,6 +109,9 @@ private:
   FlyingBodyLoads loads_trial_;
   Resultants external_n_;
   SystemInvariants invariants_n_;
+  double velocity_scale_ = 0.0;  // of the last evaluate(): momenta in the balances / body mass
+  double rate_scale_ = 0.0;      // angular momenta / body inertia
+  bool fresh_ = true;  // no solve() since the last accept(): the trial state is the accepted one
   int last_iterations_ = 0;
   double last_residual_ = 0.0;
 };

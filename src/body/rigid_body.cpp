@@ -177,6 +177,13 @@ void RigidBody::set_trial(const BodyState& state, const BodyLoads& loads) {
   loads_trial_ = loads;
 }
 
+void RigidBody::set_accepted_accelerations(const Vector3& linear, const Vector3& angular) {
+  accepted_.acceleration = motion_ == BodyMotion::pitch ? Vector3::Zero() : linear;
+  accepted_.angular_acceleration = angular;
+  accepted_ = restrict_to_motion(accepted_, motion_);
+  trial_ = accepted_;
+}
+
 void RigidBody::accept() {
   accepted_ = trial_;
   loads_n_ = loads_trial_;

@@ -77,6 +77,8 @@ public:
   void solve(double dt, const BodyLoads& loads);
   /// Makes the last solve() the accepted state.
   void accept();
+  /// Replaces the accelerations of the accepted state (FlyingBody: the consistent start with strips).
+  void set_accepted_accelerations(const Vector3& linear, const Vector3& angular);
   /// Replaces the trial state (used by FlyingBody, which integrates the body with its strips).
   void set_trial(const BodyState& state, const BodyLoads& loads);
 

@@ -1,0 +1,130 @@
+// Constant relaxation, Aitken and IQN-ILS accelerations of the coupling iteration.
+#include "coupling/acceleration.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/QR>
+
+#include "core/error.hpp"
+
+namespace bfsi::coupling {
+
+std::string to_string(AccelerationKind kind) {
+  switch (kind) {
+    case AccelerationKind::constant: return "constant";
+    case AccelerationKind::aitken: return "aitken";
+    case AccelerationKind::iqn_ils: return "iqn-ils";
+  }
+  return "?";
+}
+
+AccelerationKind parse_acceleration(const std::string& text) {
+  for (const auto kind : {AccelerationKind::constant, AccelerationKind::aitken, AccelerationKind::iqn_ils}) {
+    if (to_string(kind) == text) return kind;
+  }
+  throw core::InputError(fmt::format("coupling acceleration '{}': expected one of constant, aitken, iqn-ils", text));
+}
+
+Vector ConstantRelaxation::next(const Vector& input, const Vector& output, int) {
+  return input + omega_ * (output - input);
+}
+
+Vector AitkenRelaxation::next(const Vector& input, const Vector& output, int iteration) {
+  const Vector residual = output - input;
+  if (iteration == 0 || previous_residual_.size() != residual.size()) {
+    omega_ = initial_;
+  } else {
+    const Vector change = residual - previous_residual_;
+    const double denominator = change.squaredNorm();
+    if (denominator > 0.0) omega_ = -omega_ * previous_residual_.dot(change) / denominator;
+  }
+  previous_residual_ = residual;
+  return input + omega_ * residual;
+}
+
+int IqnIls::n_columns() const {
+  std::size_t n = current_.residual_differences.size();
+  for (const auto& step : past_) n += step.residual_differences.size();
+  return static_cast<int>(n);
+}
+
+Vector IqnIls::next(const Vector& input, const Vector& output, int iteration) {
+  const Vector residual = output - input;
+  if (iteration > 0 && previous_residual_.size() == residual.size()) {
+    Vector residual_change = residual - previous_residual_;
+    // A zero difference (a start from a zero state, a converged datum) carries no secant information.
+    if (residual_change.squaredNorm() > 0.0) {
+      current_.residual_differences.insert(current_.residual_differences.begin(), std::move(residual_change));
+      current_.output_differences.insert(current_.output_differences.begin(), output - previous_output_);
+    }
+  }
+  previous_residual_ = residual;
+  previous_output_ = output;
+
+  // Gather the columns newest first (this step, then the reused steps) and filter them: QR by
+  // modified Gram-Schmidt (twice), dropping a column whose part orthogonal to the newer columns is
+  // below `filter` times its norm; dropped columns are deleted for good.
+  std::vector<Vector> basis;
+  std::vector<const Vector*> kept_v;
+  std::vector<const Vector*> kept_w;
+  const auto consider = [&](Columns& columns) {
+    for (std::size_t i = 0; i < columns.residual_differences.size();) {
+      const Vector& v = columns.residual_differences[i];
+      const bool room = static_cast<int>(basis.size()) < std::min<int>(settings_.max_columns, static_cast<int>(v.size()));
+      Vector w = v;
+      for (int pass = 0; pass < 2; ++pass) {
+        for (const Vector& q : basis) w -= q.dot(w) * q;
+      }
+      if (!room || w.norm() < settings_.filter * v.norm()) {
+        columns.residual_differences.erase(columns.residual_differences.begin() + static_cast<long>(i));
+        columns.output_differences.erase(columns.output_differences.begin() + static_cast<long>(i));
+        if (room) ++n_filtered_;
+        continue;
+      }
+      basis.push_back(w / w.norm());
+      ++i;
+    }
+  };
+  consider(current_);
+  for (auto& step : past_) consider(step);
+  const auto collect = [&](const Columns& columns) {
+    for (std::size_t i = 0; i < columns.residual_differences.size(); ++i) {
+      kept_v.push_back(&columns.residual_differences[i]);
+      kept_w.push_back(&columns.output_differences[i]);
+    }
+  };
+  collect(current_);
+  for (const auto& step : past_) collect(step);
+  if (kept_v.empty()) return input + settings_.relaxation * residual;
+
+  const Eigen::Index n = residual.size();
+  const Eigen::Index m = static_cast<Eigen::Index>(kept_v.size());
+  Matrix v(n, m), w(n, m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    v.col(j) = *kept_v[static_cast<std::size_t>(j)];
+    w.col(j) = *kept_w[static_cast<std::size_t>(j)];
+  }
+  const Vector coefficients = v.householderQr().solve(-residual);
+  return output + w * coefficients;
+}
+
+void IqnIls::end_step() {
+  if (settings_.reuse > 0 && !current_.residual_differences.empty()) past_.push_front(std::move(current_));
+  while (static_cast<int>(past_.size()) > settings_.reuse) past_.pop_back();
+  current_ = Columns{};
+  previous_residual_.resize(0);
+  previous_output_.resize(0);
+}
+
+std::unique_ptr<Acceleration> make_acceleration(const AccelerationSettings& settings) {
+  BFSI_REQUIRE(settings.relaxation > 0.0 && settings.relaxation <= 2.0,
+               core::InputError(fmt::format("coupling.relaxation = {}: must be in (0, 2]", settings.relaxation)));
+  switch (settings.kind) {
+    case AccelerationKind::constant: return std::make_unique<ConstantRelaxation>(settings.relaxation);
+    case AccelerationKind::aitken: return std::make_unique<AitkenRelaxation>(settings.relaxation);
+    case AccelerationKind::iqn_ils: return std::make_unique<IqnIls>(settings);
+  }
+  throw core::LogicError("make_acceleration: unknown kind");
+}
+
+}  // namespace bfsi::coupling

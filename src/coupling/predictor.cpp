@@ -1,0 +1,51 @@
+// Extrapolation of accepted interface data to the next time level.
+#include "coupling/predictor.hpp"
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace bfsi::coupling {
+
+std::string to_string(PredictorKind kind) {
+  switch (kind) {
+    case PredictorKind::constant: return "constant";
+    case PredictorKind::linear: return "linear";
+    case PredictorKind::quadratic: return "quadratic";
+  }
+  return "?";
+}
+
+PredictorKind parse_predictor(const std::string& text) {
+  for (const auto kind : {PredictorKind::constant, PredictorKind::linear, PredictorKind::quadratic}) {
+    if (to_string(kind) == text) return kind;
+  }
+  throw core::InputError(fmt::format("coupling predictor '{}': expected one of constant, linear, quadratic", text));
+}
+
+void Predictor::push(double time, const DataMap& values) {
+  history_.emplace_front(time, values);
+  const std::size_t keep = kind_ == PredictorKind::constant ? 1 : kind_ == PredictorKind::linear ? 2 : 3;
+  while (history_.size() > keep) history_.pop_back();
+}
+
+DataMap Predictor::predict(double time) const {
+  BFSI_REQUIRE(!history_.empty(), core::LogicError("Predictor::predict before any push"));
+  const std::size_t n = history_.size();
+  // Lagrange weights at `time` through the stored times.
+  std::vector<double> weights(n, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i != j) weights[i] *= (time - history_[j].first) / (history_[i].first - history_[j].first);
+    }
+  }
+  DataMap result;
+  for (const auto& [name, value] : history_.front().second) {
+    Vector sum = weights[0] * value;
+    for (std::size_t i = 1; i < n; ++i) sum += weights[i] * history_[i].second.at(name);
+    result.emplace(name, std::move(sum));
+  }
+  return result;
+}
+
+}  // namespace bfsi::coupling
