@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     cli::Action action;
     cli::add_check_command(app, globals, action);
     cli::add_doc_command(app, globals, action);
+    cli::add_doe_command(app, globals, action);
     cli::add_run_command(app, globals, action);
 
     try {

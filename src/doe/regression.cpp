@@ -128,6 +128,11 @@ FitResult fit_model(const Model& full_model, const Matrix& coded, const Vector& 
   if (y.size() != n) throw core::LogicError("fit_model: responses and points differ in number");
   if (!y.allFinite() || !coded.allFinite()) throw core::InputError("the data hold NaN or infinite values");
   if (n < 2) throw core::InputError(fmt::format("a fit needs at least 2 runs, not {}", n));
+  const double cells = static_cast<double>(n) * static_cast<double>(full_model.n_terms());
+  if (full_model.n_terms() > 5000 || cells > 5e7) {
+    throw core::InputError(fmt::format("model '{}' has {} terms for {} runs: too large to fit (use a smaller model)",
+                                       full_model.spec(), full_model.n_terms(), n));
+  }
   const Matrix x_full = full_model.matrix(coded);
   const auto kept = independent_columns(x_full);
   FitResult fit;
@@ -163,10 +168,12 @@ FitResult fit_model(const Model& full_model, const Matrix& coded, const Vector& 
   fit.mean = y.mean();
   fit.ss_total = (y.array() - fit.mean).square().sum();
   fit.ss_residual = fit.residuals.squaredNorm();
+  if (fit.ss_residual <= 1e-20 * fit.ss_total) fit.ss_residual = 0.0;  // an exact (saturated) fit, not round-off
   fit.df_residual = static_cast<double>(n - p);
   const bool has_intercept = !terms.empty() && terms.front().is_intercept();
   const double df_model = static_cast<double>(p) - (has_intercept ? 1.0 : 0.0);
-  const double ss_model = std::max(0.0, fit.ss_total - fit.ss_residual);
+  double ss_model = std::max(0.0, fit.ss_total - fit.ss_residual);
+  if (ss_model <= 1e-12 * fit.ss_total) ss_model = 0.0;
   const bool exact = fit.df_residual <= 0 || fit.ss_residual <= 1e-24 * std::max(1.0, fit.ss_total);
   fit.mse = fit.df_residual > 0 ? fit.ss_residual / fit.df_residual : kNaN;
   fit.s = std::sqrt(fit.mse);

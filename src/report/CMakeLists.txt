@@ -1,3 +1,3 @@
 bfsi_add_library(report
-  SOURCES plot.cpp
-  DEPS bfsi_io PkgConfig::PLPLOT)
+  SOURCES plot.cpp doe_charts.cpp
+  DEPS bfsi_io bfsi_doe PkgConfig::PLPLOT)

@@ -94,6 +94,10 @@ Figure& Figure::add_vline(double x, std::string label) {
   vlines_.emplace_back(x, std::move(label));
   return *this;
 }
+Figure& Figure::add_label(double x, double y, std::string text) {
+  labels_.push_back({x, y, std::move(text)});
+  return *this;
+}
 Figure& Figure::xlim(double lo, double hi) {
   fixed_x_ = true;
   xlo_ = lo;
@@ -191,6 +195,11 @@ void Figure::save(const std::filesystem::path& path) const {
     pls->line(2, xs, ys);
     pls->lsty(1);
     if (!label.empty()) pls->ptex(x + 0.01 * (x1 - x0), y1 - 0.04 * (y1 - y0), 1, 0, 0.0, label.c_str());
+  }
+  pls->col0(1);
+  for (const auto& label : labels_) {
+    if (!std::isfinite(label.x) || !std::isfinite(label.y)) continue;
+    pls->ptex(label.x + 0.012 * (x1 - x0), label.y, 1, 0, 0.0, label.text.c_str());
   }
   if (!texts.empty()) {
     for (std::size_t i = 0; i < texts.size(); ++i) symbols.push_back(kSymbol);

@@ -29,6 +29,8 @@ public:
   Figure& add_hline(double y, std::string label = "");
   /// A vertical reference line across the plot.
   Figure& add_vline(double x, std::string label = "");
+  /// A text label with its left end at (x, y) in data coordinates (point labels on a half-normal plot).
+  Figure& add_label(double x, double y, std::string text);
   /// Fixes the axis limits (otherwise taken from the data with a margin).
   Figure& xlim(double lo, double hi);
   Figure& ylim(double lo, double hi);
@@ -45,6 +47,11 @@ private:
   std::string title_, xlabel_, ylabel_;
   std::vector<Series> series_;
   std::vector<std::pair<double, std::string>> hlines_, vlines_;
+  struct Label {
+    double x, y;
+    std::string text;
+  };
+  std::vector<Label> labels_;
   bool fixed_x_ = false, fixed_y_ = false;
   double xlo_ = 0, xhi_ = 1, ylo_ = 0, yhi_ = 1;
   int width_ = 900, height_ = 600;
