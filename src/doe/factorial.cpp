@@ -216,11 +216,16 @@ FractionInfo analyse_fraction(std::size_t k, const std::vector<std::string>& gen
     if (covered.count(effect)) continue;
     std::string chain = word_letters(effect);
     covered.insert(effect);
+    std::vector<std::pair<int, std::string>> aliases;  // shortest first
     for (const auto& w : group) {
       const std::uint32_t alias = effect ^ w.mask;
       covered.insert(alias);
-      if (std::popcount(alias) <= 3) chain += " = " + std::string(w.sign < 0 ? "-" : "") + word_letters(alias);
+      if (std::popcount(alias) <= 3) {
+        aliases.emplace_back(std::popcount(alias), std::string(w.sign < 0 ? "-" : "") + word_letters(alias));
+      }
     }
+    std::stable_sort(aliases.begin(), aliases.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [length, text] : aliases) chain += " = " + text;
     info.aliases.push_back(chain);
   }
   return info;
