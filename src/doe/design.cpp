@@ -31,6 +31,10 @@ std::vector<std::size_t> seeded_permutation(std::size_t n, std::uint64_t seed) {
 Design finish_design(std::string type, std::vector<Factor> factors, const Matrix& coded_base,
                      std::vector<std::string> point_type, const DesignOptions& options, const Matrix* natural_base) {
   if (options.replicates < 1) throw core::InputError(fmt::format("replicates = {}: must be at least 1", options.replicates));
+  if (options.replicates > 10000 || options.center_points > 100000) {
+    throw core::InputError(fmt::format("replicates = {}, center points = {}: at most 10000 and 100000",
+                                       options.replicates, options.center_points));
+  }
   if (options.center_points < 0) {
     throw core::InputError(fmt::format("center points = {}: must be 0 or more", options.center_points));
   }
@@ -39,6 +43,10 @@ Design finish_design(std::string type, std::vector<Factor> factors, const Matrix
       throw core::InputError(fmt::format("factor '{}' needs a range (NAME=LOW:HIGH) or levels to build a design",
                                          factor.name));
     }
+  }
+  if (static_cast<double>(coded_base.rows()) * options.replicates * static_cast<double>(factors.size()) > 5e7) {
+    throw core::InputError(fmt::format("{} runs x {} replicates x {} factors is too large a design", coded_base.rows(),
+                                       options.replicates, factors.size()));
   }
   const auto k = static_cast<Eigen::Index>(factors.size());
   const Eigen::Index base = coded_base.rows();

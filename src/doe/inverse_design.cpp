@@ -52,6 +52,10 @@ std::vector<InverseSolution> solve_for_factor(const Surrogate& surrogate, std::s
     a = b;
     ga = gb;
   }
+  if (roots.size() > 100) {
+    throw core::InputError(fmt::format("solve: the response equals {} over whole stretches of '{}' (it hardly depends on "
+                                       "it there): no isolated solution", target, surrogate.factors[factor].name));
+  }
   std::vector<InverseSolution> out;
   const Factor& f = surrogate.factors[factor];
   for (double r : roots) {

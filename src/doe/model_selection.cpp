@@ -48,7 +48,13 @@ std::vector<FitSummaryRow> fit_summary(const Matrix& coded, const Vector& y, con
     if (spec == "cubic" && names.size() > 10) break;
     const Model model = spec == std::string("mean") ? Model({Term{std::vector<int>(names.size(), 0)}}, names, "mean")
                                                     : Model::parse(spec, names);
-    const FitResult fit = fit_model(model, coded, y);
+    if (model.n_terms() > 2000) break;
+    FitResult fit;
+    try {
+      fit = fit_model(model, coded, y);
+    } catch (const core::InputError&) {
+      break;  // a model too large for the data ends the summary
+    }
     FitSummaryRow row;
     row.model = spec;
     row.n_terms = fit.model.n_terms();

@@ -198,7 +198,7 @@ FitResult fit_model(const Model& full_model, const Matrix& coded, const Vector& 
     if (test && df > 0 && mse_for_tests > 0) {
       a.f = a.ms / mse_for_tests;
       a.p = f_p_value(a.f, df, fit.df_residual);
-    } else if (test && df > 0 && exact && fit.df_residual > 0) {
+    } else if (test && df > 0 && exact && fit.df_residual > 0 && ss > 0) {
       a.f = std::numeric_limits<double>::infinity();
       a.p = 0.0;
     }

@@ -18,6 +18,10 @@ namespace {
 void check(const std::vector<Factor>& factors, std::size_t n_runs, const char* what) {
   if (factors.empty()) throw core::InputError(fmt::format("{} needs at least one factor", what));
   if (n_runs < 2 || n_runs > 1'000'000) throw core::InputError(fmt::format("{}: runs must be in 2..1000000, not {}", what, n_runs));
+  if (factors.size() > 1000 || static_cast<double>(n_runs) * static_cast<double>(factors.size()) > 5e7) {
+    throw core::InputError(fmt::format("{}: {} runs x {} factors is too large (at most 1000 factors and 5e7 values)", what,
+                                       n_runs, factors.size()));
+  }
 }
 
 double uniform01(std::mt19937_64& engine) {

@@ -1,6 +1,6 @@
 # Tests of the DOE library: designs, analysis against textbook examples, the paper's strip case.
 bfsi_add_test(test_doe_unit
-  SOURCES test_designs.cpp test_analysis.cpp
+  SOURCES test_designs.cpp test_analysis.cpp test_inverse_optimize.cpp
   DEPS bfsi_doe
   LABELS unit)
 bfsi_add_test(test_doe_paper
