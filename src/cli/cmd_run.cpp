@@ -9,6 +9,7 @@
 #include "core/log.hpp"
 #include "io/files.hpp"
 #include "io/run_folder.hpp"
+#include "report/run_report.hpp"
 #include "sim/case_schema.hpp"
 #include "sim/scenario.hpp"
 #include "version.hpp"
@@ -28,6 +29,8 @@ int run_case(const std::string& file, const std::vector<std::string>& overrides,
                                                        : config.string("case.name");
   summary["scenario"] = scenario.name;
   summary["bfsi_version"] = bfsi::kVersion;
+  summary["case_file"] = file;
+  summary["overrides"] = overrides;
   const auto start = std::chrono::steady_clock::now();
   const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   try {
@@ -43,7 +46,8 @@ int run_case(const std::string& file, const std::vector<std::string>& overrides,
   }
   summary["wall_time_s"] = wall();
   io::write_json(folder.file("summary.json"), summary);
-  log->info("done in {:.3f} s: {}", wall(), folder.file("summary.json").string());
+  const auto report = report::write_run_report(folder.root());
+  log->info("done in {:.3f} s: {}", wall(), report.string());
   return 0;
 }
 

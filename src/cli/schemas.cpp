@@ -5,24 +5,47 @@
 
 #include "core/error.hpp"
 #include "core/strings.hpp"
+#include "cli/study.hpp"
 #include "sim/case_schema.hpp"
+
+#include <toml++/toml.h>
 
 namespace bfsi::cli {
 
-std::vector<std::string> file_kinds() { return {"case"}; }
+std::vector<std::string> file_kinds() { return {"case", "study"}; }
 
 io::Schema schema_for(const std::string& kind) {
   if (kind == "case") return sim::case_schema();
+  if (kind == "study") return study_schema();
   const auto kinds = file_kinds();
   const auto guess = core::closest_match(kind, kinds);
   throw core::InputError(fmt::format("unknown kind of file '{}'{}", kind,
                                      guess ? fmt::format("; did you mean '{}'?", *guess) : std::string()));
 }
 
-io::Case load_any_case(const std::string& file, const std::vector<std::string>& overrides) {
-  return schema_for("case").load_file(file, overrides);
+namespace {
+
+/// The kind a file's top-level tables say it is: "study" if it has [study], else "case". A file
+/// that does not parse is a "case": its loader reports the syntax error.
+std::string kind_of(const std::string& file) {
+  try {
+    const toml::table root = toml::parse_file(file);
+    for (const auto& name : file_kinds()) {
+      if (name != "case" && root.contains(name)) return name;
+    }
+  } catch (const std::exception&) {
+  }
+  return "case";
 }
 
-std::string resolved_kind(const io::Case&) { return "simulation case"; }
+}  // namespace
+
+io::Case load_any_case(const std::string& file, const std::vector<std::string>& overrides) {
+  return schema_for(kind_of(file)).load_file(file, overrides);
+}
+
+std::string resolved_kind(const io::Case& loaded) {
+  return loaded.schema().has_section("study") ? "study" : "simulation case";
+}
 
 }  // namespace bfsi::cli

@@ -1,8 +1,11 @@
 // The schema of a simulation case file, composed from the keys each part of bfsi declares.
 #include "sim/case_schema.hpp"
 
+#include "body/body_schema.hpp"
+#include "coupling/coupling_schema.hpp"
 #include "fluid/fluid_schema.hpp"
 #include "sim/scenario.hpp"
+#include "sim/scenario_capsule.hpp"
 #include "structure/strip_case.hpp"
 
 namespace bfsi::sim {
@@ -19,7 +22,10 @@ io::Schema case_schema() {
   }
   // Each part declares its own sections next to the code that reads them.
   structure::declare_schema(schema);
+  body::declare_schema(schema);
   fluid::declare_schema(schema);
+  coupling::declare_schema(schema);
+  declare_capsule_schema(schema);
   return schema;
 }
 

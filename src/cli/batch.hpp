@@ -1,0 +1,34 @@
+// Runs many cases in parallel, each as its own `bfsi run` process in its own run folder: one
+// failing or crashing run cannot take the others down, each keeps its log, and a batch that is
+// interrupted resumes by skipping the runs whose folder already holds a finished summary.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace bfsi::cli {
+
+/// One run of a batch: `bfsi run case_file --set overrides... --out folder`.
+struct BatchJob {
+  std::string case_file;
+  std::vector<std::string> overrides;
+  std::filesystem::path folder;
+};
+
+struct BatchResult {
+  bool ok = false;       ///< summary.json says status ok
+  bool skipped = false;  ///< finished before (resumed batch): not run again
+  std::string error;     ///< the run's error line when it failed
+  nlohmann::json summary;  ///< the run's summary.json (empty if it wrote none)
+};
+
+/// Runs the jobs, at most `jobs` at a time (0: one per core), with a progress display.
+std::vector<BatchResult> run_batch(const std::vector<BatchJob>& batch, int jobs, const std::string& label);
+
+/// True if `folder` holds a summary of a finished run of exactly this job (same case file and overrides).
+bool finished_before(const BatchJob& job);
+
+}  // namespace bfsi::cli

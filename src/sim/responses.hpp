@@ -1,0 +1,21 @@
+// Responses of a pitch history: peak angle, oscillation amplitude, frequency and mean.
+#pragma once
+
+#include <vector>
+
+namespace bfsi::sim {
+
+/// What an oscillating signal did over a run.
+struct Oscillation {
+  double max_abs = 0.0;     ///< largest |y| over the whole run
+  double amplitude = 0.0;   ///< half the mean peak-to-valley swing over the analysed window
+  double frequency = 0.0;   ///< 1 / mean interval between successive maxima (Hz); 0 if fewer than 2
+  double mean = 0.0;        ///< mean of y over the analysed window (trapezoidal)
+  int n_peaks = 0;          ///< maxima found in the window
+};
+
+/// Analyses y(t) over t >= t_start (a transient before it is skipped): local maxima and minima
+/// (strict, with a parabolic fit through each extremum and its neighbours for their time and value).
+Oscillation analyse_oscillation(const std::vector<double>& t, const std::vector<double>& y, double t_start = 0.0);
+
+}  // namespace bfsi::sim
