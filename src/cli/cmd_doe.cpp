@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 
+#include "cli/campaign.hpp"
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -41,14 +42,17 @@ std::vector<doe::Factor> gather_factors(const std::vector<std::string>& specs, c
   if (!file.empty()) factors = doe::load_factors(file);
   for (auto& f : doe::parse_factors(specs)) {
     for (const auto& g : factors) {
-      if (g.name == f.name) throw core::InputError(fmt::format("factor '{}' is given in {} and on the command line", f.name, file));
+      if (g.name == f.name)
+        throw core::InputError(fmt::format("factor '{}' is given in {} and on the command line", f.name, file));
     }
     factors.push_back(std::move(f));
   }
   return factors;
 }
 
-void print(const std::string& text) { std::fputs(text.c_str(), stdout); }
+void print(const std::string& text) {
+  std::fputs(text.c_str(), stdout);
+}
 
 // ---- shared model input of analyze / predict / solve / optimize --------------------------------
 struct ModelInput {
@@ -74,11 +78,13 @@ void add_model_options(CLI::App* command, ModelInput& in, bool data_required) {
       ->capture_default_str();
   command->add_option("-f,--factors", in.factors,
                       "Factor columns: NAME, NAME=LOW:HIGH, NAME=LOW:HIGH:log or NAME=V1,V2,... (unit: NAME[m]=...)");
-  command->add_option("--factors-file", in.factors_file, "TOML file of [[factor]] tables (name, unit, low, high, levels, coding)");
+  command->add_option("--factors-file", in.factors_file,
+                      "TOML file of [[factor]] tables (name, unit, low, high, levels, coding)");
   command->add_flag("--coded", in.coded, "The factor columns of DATA hold coded values");
   command->add_flag("--backward", in.backward, "Hierarchical backward elimination of the model terms");
   command->add_option("--alpha", in.alpha, "Significance level")->capture_default_str();
-  command->add_option("--alpha-out", in.alpha_out, "p-value above which --backward removes a term")->capture_default_str();
+  command->add_option("--alpha-out", in.alpha_out, "p-value above which --backward removes a term")
+      ->capture_default_str();
   command->add_option("--json", in.json, "Also write the results as JSON to this file");
 }
 
@@ -118,8 +124,10 @@ void warn_outside(const doe::Surrogate& s, const Vector& coded) {
   for (Eigen::Index j = 0; j < coded.size(); ++j) {
     if (std::isfinite(coded(j)) && std::abs(coded(j)) > 1.0 + 1e-9) {
       core::logger("doe")->warn("{} = {} is outside its range [{}, {}] (coded {:.4g}): the model extrapolates",
-                                s.factors[static_cast<std::size_t>(j)].name, cell(s.factors[static_cast<std::size_t>(j)].to_natural(coded(j))),
-                                cell(s.factors[static_cast<std::size_t>(j)].low), cell(s.factors[static_cast<std::size_t>(j)].high), coded(j));
+                                s.factors[static_cast<std::size_t>(j)].name,
+                                cell(s.factors[static_cast<std::size_t>(j)].to_natural(coded(j))),
+                                cell(s.factors[static_cast<std::size_t>(j)].low),
+                                cell(s.factors[static_cast<std::size_t>(j)].high), coded(j));
     }
   }
 }
@@ -134,20 +142,25 @@ void add_design(CLI::App* doe_app, Action& action) {
     std::size_t k = 0;
   };
   auto o = std::make_shared<Options>();
-  command->add_option("-t,--type", o->spec.type, fmt::format("Design type: {}", fmt::join(doe::design_types(), ", ")))->required();
-  command->add_option("-f,--factors", o->factors, "Factors: NAME=LOW:HIGH, NAME=LOW:HIGH:log, NAME=V1,V2,... (unit: NAME[m]=...)");
+  command->add_option("-t,--type", o->spec.type, fmt::format("Design type: {}", fmt::join(doe::design_types(), ", ")))
+      ->required();
+  command->add_option("-f,--factors", o->factors,
+                      "Factors: NAME=LOW:HIGH, NAME=LOW:HIGH:log, NAME=V1,V2,... (unit: NAME[m]=...)");
   command->add_option("--factors-file", o->factors_file, "TOML file of [[factor]] tables");
   command->add_option("-k,--n-factors", o->k, "Without --factors: this many coded factors A, B, C, ...");
   command->add_option("--replicates", o->spec.options.replicates, "Copies of the base runs")->capture_default_str();
   command->add_option("--center", o->spec.options.center_points, "Centre points (CCD, Box-Behnken: its centre runs)");
   command->add_flag("--randomize", o->spec.options.randomize, "Randomise the run order");
-  command->add_option("--seed", o->spec.options.seed, "Seed of the run order and of random designs")->capture_default_str();
+  command->add_option("--seed", o->spec.options.seed, "Seed of the run order and of random designs")
+      ->capture_default_str();
   command->add_option("--generators", o->spec.generators, "Fractional: generators such as D=ABC E=-ABD");
-  command->add_option("-p,--fraction", o->spec.fraction, "Fractional: p of 2^(k-p) (default generators); CCD: of its cube");
+  command->add_option("-p,--fraction", o->spec.fraction,
+                      "Fractional: p of 2^(k-p) (default generators); CCD: of its cube");
   command->add_option("--array", o->spec.array, "Taguchi array: L4, L8, L9, L12, L16, L16(4^5), L18, L25, L27, L32");
   command->add_option("--columns", o->spec.columns, "Taguchi: column (1-based) of each factor")->delimiter(',');
   command->add_option("--runs", o->spec.runs, "Runs of plackett-burman, lhs, lhs-maximin, sobol, halton");
-  command->add_option("--ccd", o->spec.ccd_variant, "CCD variant: circumscribed, inscribed, face")->capture_default_str();
+  command->add_option("--ccd", o->spec.ccd_variant, "CCD variant: circumscribed, inscribed, face")
+      ->capture_default_str();
   command->add_option("--axial", o->spec.alpha, "CCD axial distance alpha (default: rotatable)");
   command->add_option("--csv", o->csv, "Write the design to this CSV file");
   command->add_option("--json", o->json, "Write the design and its fraction information as JSON");
@@ -172,7 +185,8 @@ void add_design(CLI::App* doe_app, Action& action) {
         doc["n_runs"] = design.n_runs();
         doc["notes"] = design.notes;
         doc["factors"] = nlohmann::json::array();
-        for (const auto& f : design.factors) doc["factors"].push_back({{"name", f.name}, {"unit", f.unit}, {"low", f.low}, {"high", f.high}});
+        for (const auto& f : design.factors)
+          doc["factors"].push_back({{"name", f.name}, {"unit", f.unit}, {"low", f.low}, {"high", f.high}});
         doc["std_order"] = design.std_order;
         doc["point_type"] = design.point_type;
         nlohmann::json coded = nlohmann::json::array(), natural = nlohmann::json::array();
@@ -189,8 +203,10 @@ void add_design(CLI::App* doe_app, Action& action) {
         doc["natural"] = natural;
         doc["fraction"] = nullptr;
         if (design.fraction) {
-          doc["fraction"] = {{"generators", design.fraction->generators}, {"defining_relation", design.fraction->defining_relation},
-                             {"resolution", design.fraction->resolution}, {"aliases", design.fraction->aliases},
+          doc["fraction"] = {{"generators", design.fraction->generators},
+                             {"defining_relation", design.fraction->defining_relation},
+                             {"resolution", design.fraction->resolution},
+                             {"aliases", design.fraction->aliases},
                              {"word_length_pattern", design.fraction->word_length_pattern}};
         }
         io::write_json(o->json, doc);
@@ -202,7 +218,8 @@ void add_design(CLI::App* doe_app, Action& action) {
 
 // ---- analyze --------------------------------------------------------------------------------------
 void add_analyze(CLI::App* doe_app, Action& action) {
-  auto* command = doe_app->add_subcommand("analyze", "Fit a model; effects, ANOVA, R^2, Lenth, S/N; tables, JSON, plots");
+  auto* command =
+      doe_app->add_subcommand("analyze", "Fit a model; effects, ANOVA, R^2, Lenth, S/N; tables, JSON, plots");
   struct Options {
     ModelInput in;
     std::string sn, plots;
@@ -211,8 +228,10 @@ void add_analyze(CLI::App* doe_app, Action& action) {
   };
   auto o = std::make_shared<Options>();
   add_model_options(command, o->in, true);
-  command->add_option("--repeats", o->in.repeats, "More columns holding repeats of the response (Taguchi S/N)")->delimiter(',');
-  command->add_option("--sn", o->sn, "Taguchi S/N analysis: smaller, larger, nominal, nominal-variance, nominal-target");
+  command->add_option("--repeats", o->in.repeats, "More columns holding repeats of the response (Taguchi S/N)")
+      ->delimiter(',');
+  command->add_option("--sn", o->sn,
+                      "Taguchi S/N analysis: smaller, larger, nominal, nominal-variance, nominal-target");
   command->add_option("--sn-target", o->sn_target, "Nominal value y0 of --sn nominal-target (Eq. 22)");
   command->add_flag("--no-summary", o->no_summary, "Skip the fit summary (mean, linear, 2FI, quadratic, cubic)");
   command->add_option("--plots", o->plots, "Write the charts (PNG and SVG) into this folder");
@@ -243,7 +262,8 @@ void add_analyze(CLI::App* doe_app, Action& action) {
 
 // ---- predict --------------------------------------------------------------------------------------
 void add_predict(CLI::App* doe_app, Action& action) {
-  auto* command = doe_app->add_subcommand("predict", "The response at given points, with confidence and prediction intervals");
+  auto* command =
+      doe_app->add_subcommand("predict", "The response at given points, with confidence and prediction intervals");
   struct Options {
     ModelInput in;
     std::vector<std::string> at;
@@ -258,7 +278,8 @@ void add_predict(CLI::App* doe_app, Action& action) {
   command->add_option("--confidence", o->confidence, "Level of the intervals")->capture_default_str();
   command->callback([&action, o] {
     action = [o] {
-      if (!(o->confidence > 0 && o->confidence < 1)) throw core::InputError(fmt::format("--confidence {}: must be in (0, 1)", o->confidence));
+      if (!(o->confidence > 0 && o->confidence < 1))
+        throw core::InputError(fmt::format("--confidence {}: must be in (0, 1)", o->confidence));
       const auto surrogates = load_surrogates(o->in);
       nlohmann::json doc = nlohmann::json::array();
       for (const auto& s : surrogates) {
@@ -270,7 +291,8 @@ void add_predict(CLI::App* doe_app, Action& action) {
           const Vector x = doe::parse_point(o->at[i], s.factors, o->at_coded);
           for (Eigen::Index j = 0; j < x.size(); ++j) {
             if (!std::isfinite(x(j))) {
-              throw core::InputError(fmt::format("--at {}: give a value for factor '{}'", o->at[i], s.factors[static_cast<std::size_t>(j)].name));
+              throw core::InputError(fmt::format("--at {}: give a value for factor '{}'", o->at[i],
+                                                 s.factors[static_cast<std::size_t>(j)].name));
             }
           }
           warn_outside(s, x);
@@ -291,8 +313,13 @@ void add_predict(CLI::App* doe_app, Action& action) {
           }
           for (double v : {p.value, p.se_fit, p.ci_low, p.ci_high, p.pi_low, p.pi_high}) row.push_back(cell(v));
           table.row(row);
-          doc.push_back({{"response", s.response}, {"natural", natural}, {"coded", coded}, {"prediction", p.value},
-                         {"se_fit", p.se_fit}, {"ci", {p.ci_low, p.ci_high}}, {"pi", {p.pi_low, p.pi_high}},
+          doc.push_back({{"response", s.response},
+                         {"natural", natural},
+                         {"coded", coded},
+                         {"prediction", p.value},
+                         {"se_fit", p.se_fit},
+                         {"ci", {p.ci_low, p.ci_high}},
+                         {"pi", {p.pi_low, p.pi_high}},
                          {"confidence", o->confidence}});
         }
         print(fmt::format("{} (model {})\n", s.response, s.model.spec()) + table.str());
@@ -305,7 +332,8 @@ void add_predict(CLI::App* doe_app, Action& action) {
 
 // ---- solve ----------------------------------------------------------------------------------------
 void add_solve(CLI::App* doe_app, Action& action) {
-  auto* command = doe_app->add_subcommand("solve", "Inverse design: every value of one factor giving a target response");
+  auto* command =
+      doe_app->add_subcommand("solve", "Inverse design: every value of one factor giving a target response");
   struct Options {
     ModelInput in;
     std::string factor, at, range;
@@ -320,7 +348,8 @@ void add_solve(CLI::App* doe_app, Action& action) {
   command->add_option("--target", o->target, "The response value to reach")->required();
   command->add_option("--at", o->at, "Values of the other factors: \"W=0.02,CG=0.14\"");
   command->add_flag("--at-coded", o->at_coded, "The values of --at are coded");
-  command->add_option("--range", o->range, "Search range of the factor in natural units, LOW:HIGH (default: its range)");
+  command->add_option("--range", o->range,
+                      "Search range of the factor in natural units, LOW:HIGH (default: its range)");
   command->add_option("--extrapolate", o->extrapolate, "Search coded [-X, X] (X > 1 extrapolates beyond the design)")
       ->capture_default_str();
   command->callback([&action, o] {
@@ -341,20 +370,25 @@ void add_solve(CLI::App* doe_app, Action& action) {
         if (parts.size() != 2) throw core::InputError(fmt::format("--range '{}': expected LOW:HIGH", o->range));
         const doe::Factor& f = s.factors[j];
         const double a = parse_real(parts[0], "--range"), b = parse_real(parts[1], "--range");
-        if (f.coding == doe::Coding::log && !(a > 0 && b > 0)) throw core::InputError("--range of a log-coded factor must be > 0");
+        if (f.coding == doe::Coding::log && !(a > 0 && b > 0))
+          throw core::InputError("--range of a log-coded factor must be > 0");
         lo = std::min(f.to_coded(a), f.to_coded(b));
         hi = std::max(f.to_coded(a), f.to_coded(b));
       }
       const auto roots = doe::solve_for_factor(s, j, o->target, x, lo, hi);
       const doe::Factor& f = s.factors[j];
-      print(fmt::format("solve {} = {} for {} in [{}, {}] (coded [{:.4g}, {:.4g}]), model {}\n", s.response, cell(o->target), f.name,
-                        cell(f.to_natural(lo)), cell(f.to_natural(hi)), lo, hi, s.model.spec()));
-      doe::TextTable table({"solution", f.name + (f.unit.empty() ? "" : " [" + f.unit + "]"), "coded", "slope (per coded unit)", ""});
+      print(fmt::format("solve {} = {} for {} in [{}, {}] (coded [{:.4g}, {:.4g}]), model {}\n", s.response,
+                        cell(o->target), f.name, cell(f.to_natural(lo)), cell(f.to_natural(hi)), lo, hi,
+                        s.model.spec()));
+      doe::TextTable table(
+          {"solution", f.name + (f.unit.empty() ? "" : " [" + f.unit + "]"), "coded", "slope (per coded unit)", ""});
       nlohmann::json list = nlohmann::json::array();
       for (std::size_t r = 0; r < roots.size(); ++r) {
         table.row({std::to_string(r + 1), cell(roots[r].natural), cell(roots[r].coded, 5), cell(roots[r].slope, 5),
                    roots[r].extrapolated ? "extrapolated" : ""});
-        list.push_back({{"natural", roots[r].natural}, {"coded", roots[r].coded}, {"slope", roots[r].slope},
+        list.push_back({{"natural", roots[r].natural},
+                        {"coded", roots[r].coded},
+                        {"slope", roots[r].slope},
                         {"extrapolated", roots[r].extrapolated}});
       }
       if (roots.empty()) {
@@ -367,8 +401,12 @@ void add_solve(CLI::App* doe_app, Action& action) {
         for (std::size_t i = 0; i < s.factors.size(); ++i) {
           if (i != j) fixed[s.factors[i].name] = s.factors[i].to_natural(x(static_cast<Eigen::Index>(i)));
         }
-        io::write_json(o->in.json, {{"response", s.response}, {"target", o->target}, {"factor", f.name}, {"fixed", fixed},
-                                    {"coded_range", {lo, hi}}, {"solutions", list}});
+        io::write_json(o->in.json, {{"response", s.response},
+                                    {"target", o->target},
+                                    {"factor", f.name},
+                                    {"fixed", fixed},
+                                    {"coded_range", {lo, hi}},
+                                    {"solutions", list}});
       }
       return 0;
     };
@@ -387,10 +425,13 @@ void add_optimize(CLI::App* doe_app, Action& action) {
   auto o = std::make_shared<Options>();
   add_model_options(command, o->in, false);
   command->add_option("--surrogate", o->in.surrogate, "Use the polynomial of this TOML file instead of fitting DATA");
-  command->add_option("--goal", o->goals,
-                      "min | max | target:T, or per response NAME:min[:LOW:HIGH[:WEIGHT]], NAME:target:T[:LOW:HIGH[:WEIGHT]]")
+  command
+      ->add_option(
+          "--goal", o->goals,
+          "min | max | target:T, or per response NAME:min[:LOW:HIGH[:WEIGHT]], NAME:target:T[:LOW:HIGH[:WEIGHT]]")
       ->required();
-  command->add_option("--bounds", o->bounds, "Search bounds in natural units: NAME=LOW:HIGH (default: the factor ranges)");
+  command->add_option("--bounds", o->bounds,
+                      "Search bounds in natural units: NAME=LOW:HIGH (default: the factor ranges)");
   command->add_option("--fix", o->fix, "Fixed factors: \"W=0.02,CG=0.1\"");
   command->add_option("--starts", o->starts, "Local searches from quasi-random starts")->capture_default_str();
   command->callback([&action, o] {
@@ -409,17 +450,20 @@ void add_optimize(CLI::App* doe_app, Action& action) {
           for (const auto& s : surrogates) {
             if (s.response == parts[0]) chosen = &s;
           }
-          if (!chosen) throw core::InputError(fmt::format("--goal {}: '{}' is not a response (--response)", goal, parts[0]));
+          if (!chosen)
+            throw core::InputError(fmt::format("--goal {}: '{}' is not a response (--response)", goal, parts[0]));
           at = 1;
         } else {
-          if (surrogates.size() != 1) throw core::InputError(fmt::format("--goal {}: name the response, NAME:{}", goal, goal));
+          if (surrogates.size() != 1)
+            throw core::InputError(fmt::format("--goal {}: name the response, NAME:{}", goal, goal));
           chosen = &surrogates.front();
         }
         if (at >= parts.size()) throw core::InputError(fmt::format("--goal {}: missing min, max or target", goal));
         obj.surrogate = *chosen;
         obj.goal = doe::parse_goal(parts[at++]);
         if (obj.goal == doe::Goal::target) {
-          if (at >= parts.size()) throw core::InputError(fmt::format("--goal {}: target needs a value, target:T", goal));
+          if (at >= parts.size())
+            throw core::InputError(fmt::format("--goal {}: target needs a value, target:T", goal));
           obj.target = parse_real(parts[at++], "--goal " + goal);
         }
         if (at < parts.size()) {
@@ -443,7 +487,8 @@ void add_optimize(CLI::App* doe_app, Action& action) {
       options.coded_high = Vector::Constant(static_cast<Eigen::Index>(factors.size()), 1.0);
       for (const auto& b : o->bounds) {
         const doe::Factor spec = doe::parse_factor(b);
-        if (!spec.has_range() || !spec.levels.empty()) throw core::InputError(fmt::format("--bounds {}: expected NAME=LOW:HIGH", b));
+        if (!spec.has_range() || !spec.levels.empty())
+          throw core::InputError(fmt::format("--bounds {}: expected NAME=LOW:HIGH", b));
         const std::size_t j = surrogates.front().factor_index(spec.name);
         const double a = factors[j].to_coded(spec.low), c = factors[j].to_coded(spec.high);
         options.coded_low(static_cast<Eigen::Index>(j)) = std::min(a, c);
@@ -456,23 +501,31 @@ void add_optimize(CLI::App* doe_app, Action& action) {
       nlohmann::json point = nlohmann::json::object();
       for (std::size_t j = 0; j < factors.size(); ++j) {
         const auto jj = static_cast<Eigen::Index>(j);
-        table.row({factors[j].name + (factors[j].unit.empty() ? "" : " [" + factors[j].unit + "]"), cell(r.natural(jj)), cell(r.coded(jj), 5)});
+        table.row({factors[j].name + (factors[j].unit.empty() ? "" : " [" + factors[j].unit + "]"), cell(r.natural(jj)),
+                   cell(r.coded(jj), 5)});
         point[factors[j].name] = r.natural(jj);
       }
       doe::TextTable responses({"response", "goal", "value", "desirability"});
       nlohmann::json list = nlohmann::json::array();
       for (std::size_t i = 0; i < objectives.size(); ++i) {
         const auto& obj = objectives[i];
-        const std::string goal = doe::to_string(obj.goal) + (obj.goal == doe::Goal::target ? " " + cell(obj.target) : "");
+        const std::string goal =
+            doe::to_string(obj.goal) + (obj.goal == doe::Goal::target ? " " + cell(obj.target) : "");
         responses.row({obj.surrogate.response, goal, cell(r.responses[i]), cell(r.desirabilities[i], 4)});
-        list.push_back({{"response", obj.surrogate.response}, {"goal", doe::to_string(obj.goal)}, {"target", obj.target},
-                        {"value", r.responses[i]}, {"desirability", r.desirabilities[i]}});
+        list.push_back({{"response", obj.surrogate.response},
+                        {"goal", doe::to_string(obj.goal)},
+                        {"target", obj.target},
+                        {"value", r.responses[i]},
+                        {"desirability", r.desirabilities[i]}});
       }
       print(fmt::format("optimum ({}; {} evaluations)\n", r.method, r.evaluations) + table.str() + responses.str());
       if (objectives.size() > 1) print(fmt::format("composite desirability {}\n", cell(r.desirability, 4)));
       if (!o->in.json.empty()) {
-        io::write_json(o->in.json, {{"optimum", point}, {"responses", list}, {"desirability", r.desirability},
-                                    {"evaluations", r.evaluations}, {"method", r.method}});
+        io::write_json(o->in.json, {{"optimum", point},
+                                    {"responses", list},
+                                    {"desirability", r.desirability},
+                                    {"evaluations", r.evaluations},
+                                    {"method", r.method}});
       }
       return 0;
     };
@@ -481,7 +534,7 @@ void add_optimize(CLI::App* doe_app, Action& action) {
 
 }  // namespace
 
-void add_doe_command(CLI::App& app, Globals&, Action& action) {
+void add_doe_command(CLI::App& app, Globals& globals, Action& action) {
   auto* command = app.add_subcommand("doe", "Design of experiments: design, analyze, predict, solve, optimize");
   command->require_subcommand(1);
   add_design(command, action);
@@ -489,6 +542,7 @@ void add_doe_command(CLI::App& app, Globals&, Action& action) {
   add_predict(command, action);
   add_solve(command, action);
   add_optimize(command, action);
+  add_doe_run_command(command, globals, action);
 }
 
 }  // namespace bfsi::cli

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "core/strings.hpp"
+#include "cli/campaign.hpp"
 #include "cli/study.hpp"
 #include "sim/case_schema.hpp"
 
@@ -12,11 +13,12 @@
 
 namespace bfsi::cli {
 
-std::vector<std::string> file_kinds() { return {"case", "study"}; }
+std::vector<std::string> file_kinds() { return {"case", "study", "campaign"}; }
 
 io::Schema schema_for(const std::string& kind) {
   if (kind == "case") return sim::case_schema();
   if (kind == "study") return study_schema();
+  if (kind == "campaign") return campaign_schema();
   const auto kinds = file_kinds();
   const auto guess = core::closest_match(kind, kinds);
   throw core::InputError(fmt::format("unknown kind of file '{}'{}", kind,
@@ -45,7 +47,9 @@ io::Case load_any_case(const std::string& file, const std::vector<std::string>& 
 }
 
 std::string resolved_kind(const io::Case& loaded) {
-  return loaded.schema().has_section("study") ? "study" : "simulation case";
+  if (loaded.schema().has_section("study")) return "study";
+  if (loaded.schema().has_section("campaign")) return "campaign";
+  return "simulation case";
 }
 
 }  // namespace bfsi::cli

@@ -71,6 +71,7 @@ nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) 
 
   std::vector<double> times, pitch_deg;
   double max_acceleration = 0.0, max_tip = 0.0;
+  double previous_rate = flying.body().state().pitch_rate(), previous_time = 0.0;
   Means means;
   long snapshot_next = 0;
   core::Progress progress("capsule", static_cast<std::size_t>(n_steps));
@@ -92,7 +93,12 @@ nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) 
     }
     const double t = state.time;
     sim::check_finite(state.pitch, "pitch angle", step, t);
-    const double acceleration = state.angular_acceleration.z();
+    // The mean angular acceleration over the step, (w_{n+1} - w_n) / dt: the trapezoidal rule's
+    // end-point acceleration carries an undamped (-1)^n mode from the initial state, the mean does not.
+    const double acceleration =
+        t > previous_time ? (state.pitch_rate() - previous_rate) / (t - previous_time) : 0.0;
+    previous_rate = state.pitch_rate();
+    previous_time = t;
     max_acceleration = std::max(max_acceleration, std::abs(acceleration));
     times.push_back(t);
     pitch_deg.push_back(state.pitch * kDeg);
