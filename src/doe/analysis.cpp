@@ -34,9 +34,8 @@ std::vector<double> distinct_levels(const Vector& column) {
   std::vector<double> levels;
   for (Eigen::Index i = 0; i < column.size(); ++i) {
     const double v = column(i);
-    const bool seen = std::any_of(levels.begin(), levels.end(), [&](double l) {
-      return std::abs(l - v) <= 1e-9 * std::max(1.0, std::abs(v));
-    });
+    const bool seen = std::any_of(levels.begin(), levels.end(),
+                                  [&](double l) { return std::abs(l - v) <= 1e-9 * std::max(1.0, std::abs(v)); });
     if (!seen) levels.push_back(v);
   }
   std::sort(levels.begin(), levels.end());
@@ -52,7 +51,8 @@ std::size_t level_index(const std::vector<double>& levels, double v) {
 
 nlohmann::json anova_json(const std::vector<AnovaRow>& rows) {
   auto out = nlohmann::json::array();
-  for (const auto& r : rows) out.push_back({{"source", r.source}, {"df", r.df}, {"ss", r.ss}, {"ms", r.ms}, {"f", r.f}, {"p", r.p}});
+  for (const auto& r : rows)
+    out.push_back({{"source", r.source}, {"df", r.df}, {"ss", r.ss}, {"ms", r.ms}, {"f", r.f}, {"p", r.p}});
   return out;
 }
 
@@ -80,8 +80,10 @@ DesignData read_design_data(const io::CsvTable& table, const AnalysisOptions& op
       if (table.has_column(name + "_coded")) factors.push_back(Factor{name, "", kNaN, kNaN, {}, Coding::linear});
     }
     if (factors.empty()) {
-      throw core::InputError(fmt::format("{}: name the factor columns (--factors L=0.36:0.54,W,...): the table has no "
-                                         "NAME_coded columns to find them from", table.source()));
+      throw core::InputError(
+          fmt::format("{}: name the factor columns (--factors L=0.36:0.54,W,...): the table has no "
+                      "NAME_coded columns to find them from",
+                      table.source()));
     }
   }
   if (options.response.empty()) throw core::InputError("name the response column (--response NAME)");
@@ -187,7 +189,8 @@ Analysis analyze(const io::CsvTable& table, const AnalysisOptions& options) {
 }
 
 Analysis analyze(DesignData data, const AnalysisOptions& options) {
-  if (!(options.alpha > 0 && options.alpha < 1)) throw core::InputError(fmt::format("alpha = {}: must be in (0, 1)", options.alpha));
+  if (!(options.alpha > 0 && options.alpha < 1))
+    throw core::InputError(fmt::format("alpha = {}: must be in (0, 1)", options.alpha));
   if (data.y.size() < 2) throw core::InputError(fmt::format("{}: fewer than 2 runs with a response", data.source));
   Analysis a;
   a.options = options;
@@ -195,7 +198,8 @@ Analysis analyze(DesignData data, const AnalysisOptions& options) {
   for (const auto& f : data.factors) names.push_back(f.name);
   const Model model = Model::parse(options.model, names);
   if (options.backward) {
-    a.fit = backward_elimination(model, data.coded, data.y, data.factors, options.alpha_out, options.hierarchical, a.eliminated);
+    a.fit = backward_elimination(model, data.coded, data.y, data.factors, options.alpha_out, options.hierarchical,
+                                 a.eliminated);
   } else {
     a.fit = fit_model(model, data.coded, data.y, data.factors);
   }
@@ -221,22 +225,27 @@ Analysis analyze(DesignData data, const AnalysisOptions& options) {
   for (std::size_t p = 0; p < levels.size(); ++p) {
     for (std::size_t q = p + 1; q < levels.size(); ++q) {
       if (levels[p].size() > 5 || levels[q].size() > 5) continue;
-      InteractionMeans im{data.factors[p].name, data.factors[q].name, levels[p], levels[q],
-                          Matrix::Zero(static_cast<Eigen::Index>(levels[p].size()), static_cast<Eigen::Index>(levels[q].size()))};
+      InteractionMeans im{
+          data.factors[p].name, data.factors[q].name, levels[p], levels[q],
+          Matrix::Zero(static_cast<Eigen::Index>(levels[p].size()), static_cast<Eigen::Index>(levels[q].size()))};
       Matrix count = Matrix::Zero(im.means.rows(), im.means.cols());
       for (Eigen::Index i = 0; i < data.y.size(); ++i) {
-        const auto la = static_cast<Eigen::Index>(level_index(levels[p], data.natural(i, static_cast<Eigen::Index>(p))));
-        const auto lb = static_cast<Eigen::Index>(level_index(levels[q], data.natural(i, static_cast<Eigen::Index>(q))));
+        const auto la =
+            static_cast<Eigen::Index>(level_index(levels[p], data.natural(i, static_cast<Eigen::Index>(p))));
+        const auto lb =
+            static_cast<Eigen::Index>(level_index(levels[q], data.natural(i, static_cast<Eigen::Index>(q))));
         im.means(la, lb) += data.y(i);
         count(la, lb) += 1.0;
       }
       for (Eigen::Index r = 0; r < im.means.rows(); ++r) {
-        for (Eigen::Index c = 0; c < im.means.cols(); ++c) im.means(r, c) = count(r, c) > 0 ? im.means(r, c) / count(r, c) : kNaN;
+        for (Eigen::Index c = 0; c < im.means.cols(); ++c)
+          im.means(r, c) = count(r, c) > 0 ? im.means(r, c) / count(r, c) : kNaN;
       }
       a.interactions.push_back(std::move(im));
     }
   }
-  if (options.sn) a.taguchi = taguchi_analysis(data.natural, data.repeats, data.factors, *options.sn, options.sn_target);
+  if (options.sn)
+    a.taguchi = taguchi_analysis(data.natural, data.repeats, data.factors, *options.sn, options.sn_target);
   a.data = std::move(data);
   return a;
 }
@@ -251,14 +260,16 @@ nlohmann::json to_json(const Analysis& a) {
   doc["n_runs"] = fit.n_obs;
   doc["factors"] = json::array();
   for (const auto& f : a.data.factors) {
-    doc["factors"].push_back({{"name", f.name}, {"unit", f.unit}, {"low", f.low}, {"high", f.high}, {"coding", to_string(f.coding)}});
+    doc["factors"].push_back(
+        {{"name", f.name}, {"unit", f.unit}, {"low", f.low}, {"high", f.high}, {"coding", to_string(f.coding)}});
   }
   doc["terms"] = fit.model.term_names();
   doc["aliased"] = fit.aliased;
   doc["eliminated"] = a.eliminated;
   doc["coefficients"] = json::array();
   for (const auto& c : fit.coefficients) {
-    doc["coefficients"].push_back({{"term", c.term}, {"estimate", c.estimate}, {"se", c.se}, {"t", c.t}, {"p", c.p}, {"vif", c.vif}});
+    doc["coefficients"].push_back(
+        {{"term", c.term}, {"estimate", c.estimate}, {"se", c.se}, {"t", c.t}, {"p", c.p}, {"vif", c.vif}});
   }
   doc["natural_coefficients"] = json::array();
   for (const auto& c : fit.natural) doc["natural_coefficients"].push_back({{"term", c.term}, {"estimate", c.estimate}});
@@ -272,32 +283,52 @@ nlohmann::json to_json(const Analysis& a) {
   doc["mean"] = fit.mean;
   doc["effects"] = json::array();
   for (const auto& e : a.effects) {
-    doc["effects"].push_back({{"term", e.term}, {"effect", e.effect}, {"coefficient", e.coefficient}, {"ss", e.ss},
-                              {"percent", e.percent}, {"standardized", e.standardized}, {"p", e.p},
+    doc["effects"].push_back({{"term", e.term},
+                              {"effect", e.effect},
+                              {"coefficient", e.coefficient},
+                              {"ss", e.ss},
+                              {"percent", e.percent},
+                              {"standardized", e.standardized},
+                              {"p", e.p},
                               {"significant", e.significant}});
   }
   doc["contributions"] = json::array();
-  for (const auto& c : a.contributions) doc["contributions"].push_back({{"source", c.source}, {"ss", c.ss}, {"percent", c.percent}});
+  for (const auto& c : a.contributions)
+    doc["contributions"].push_back({{"source", c.source}, {"ss", c.ss}, {"percent", c.percent}});
   doc["lenth"] = nullptr;
   if (a.lenth) {
     const auto& l = *a.lenth;
-    doc["lenth"] = {{"s0", l.s0}, {"pse", l.pse}, {"df", l.df}, {"alpha", l.alpha}, {"t", l.t}, {"me", l.me},
-                    {"t_simultaneous", l.t_simultaneous}, {"sme", l.sme}};
+    doc["lenth"] = {{"s0", l.s0},
+                    {"pse", l.pse},
+                    {"df", l.df},
+                    {"alpha", l.alpha},
+                    {"t", l.t},
+                    {"me", l.me},
+                    {"t_simultaneous", l.t_simultaneous},
+                    {"sme", l.sme}};
   }
   doc["curvature"] = nullptr;
   if (fit.curvature) {
     const auto& c = *fit.curvature;
-    doc["curvature"] = {{"ss", c.ss}, {"mean_factorial", c.mean_factorial}, {"mean_center", c.mean_center}, {"f", c.f}, {"p", c.p}};
+    doc["curvature"] = {
+        {"ss", c.ss}, {"mean_factorial", c.mean_factorial}, {"mean_center", c.mean_center}, {"f", c.f}, {"p", c.p}};
   }
   doc["fit_summary"] = json::array();
   for (const auto& r : a.fit_summary) {
-    doc["fit_summary"].push_back({{"model", r.model}, {"n_terms", r.n_terms}, {"n_aliased", r.n_aliased},
-                                  {"sequential_f", r.sequential_f}, {"sequential_p", r.sequential_p},
-                                  {"lack_of_fit_p", r.lack_of_fit_p}, {"r2", r.r2}, {"adj_r2", r.adj_r2},
-                                  {"pred_r2", r.pred_r2}, {"suggested", r.suggested}});
+    doc["fit_summary"].push_back({{"model", r.model},
+                                  {"n_terms", r.n_terms},
+                                  {"n_aliased", r.n_aliased},
+                                  {"sequential_f", r.sequential_f},
+                                  {"sequential_p", r.sequential_p},
+                                  {"lack_of_fit_p", r.lack_of_fit_p},
+                                  {"r2", r.r2},
+                                  {"adj_r2", r.adj_r2},
+                                  {"pred_r2", r.pred_r2},
+                                  {"suggested", r.suggested}});
   }
   doc["main_effects"] = json::array();
-  for (const auto& m : a.main_effects) doc["main_effects"].push_back({{"factor", m.factor}, {"levels", m.levels}, {"means", m.means}});
+  for (const auto& m : a.main_effects)
+    doc["main_effects"].push_back({{"factor", m.factor}, {"levels", m.levels}, {"means", m.means}});
   doc["interactions"] = json::array();
   for (const auto& im : a.interactions) {
     json rows = json::array();
@@ -306,8 +337,11 @@ nlohmann::json to_json(const Analysis& a) {
       for (Eigen::Index c = 0; c < im.means.cols(); ++c) row[static_cast<std::size_t>(c)] = im.means(r, c);
       rows.push_back(row);
     }
-    doc["interactions"].push_back({{"factor_a", im.factor_a}, {"factor_b", im.factor_b}, {"levels_a", im.levels_a},
-                                   {"levels_b", im.levels_b}, {"means", rows}});
+    doc["interactions"].push_back({{"factor_a", im.factor_a},
+                                   {"factor_b", im.factor_b},
+                                   {"levels_a", im.levels_a},
+                                   {"levels_b", im.levels_b},
+                                   {"means", rows}});
   }
   doc["taguchi"] = nullptr;
   if (a.taguchi) {
@@ -316,35 +350,51 @@ nlohmann::json to_json(const Analysis& a) {
     json optimum = json::object();
     for (std::size_t j = 0; j < t.tables.size(); ++j) {
       const auto& lt = t.tables[j];
-      tables.push_back({{"factor", lt.factor}, {"levels", lt.levels}, {"mean_sn", lt.mean_sn},
-                        {"mean_response", lt.mean_response}, {"delta_sn", lt.delta_sn}, {"delta_mean", lt.delta_mean},
-                        {"rank_sn", lt.rank_sn}, {"rank_mean", lt.rank_mean}, {"best_level", lt.levels[lt.best_level]}});
+      tables.push_back({{"factor", lt.factor},
+                        {"levels", lt.levels},
+                        {"mean_sn", lt.mean_sn},
+                        {"mean_response", lt.mean_response},
+                        {"delta_sn", lt.delta_sn},
+                        {"delta_mean", lt.delta_mean},
+                        {"rank_sn", lt.rank_sn},
+                        {"rank_mean", lt.rank_mean},
+                        {"best_level", lt.levels[lt.best_level]}});
       optimum[lt.factor] = t.optimum[j];
     }
-    doc["taguchi"] = {{"kind", to_string(t.kind)}, {"target", t.target}, {"sn", t.sn}, {"run_mean", t.run_mean},
-                      {"response_tables", tables}, {"optimum", optimum}, {"grand_sn", t.grand_sn},
-                      {"predicted_sn", t.predicted_sn}, {"predicted_mean", t.predicted_mean},
-                      {"anova", anova_json(t.anova)}, {"percent", t.percent}};
+    doc["taguchi"] = {{"kind", to_string(t.kind)},
+                      {"target", t.target},
+                      {"sn", t.sn},
+                      {"run_mean", t.run_mean},
+                      {"response_tables", tables},
+                      {"optimum", optimum},
+                      {"grand_sn", t.grand_sn},
+                      {"predicted_sn", t.predicted_sn},
+                      {"predicted_mean", t.predicted_mean},
+                      {"anova", anova_json(t.anova)},
+                      {"percent", t.percent}};
   }
   return doc;
 }
 
 std::string to_text(const Analysis& a) {
   const FitResult& fit = a.fit;
-  std::string out = fmt::format("analysis of '{}' in {}: {} runs, model {} ({} terms)\n", a.options.response, a.data.source,
-                                fit.n_obs, a.options.model, fit.model.n_terms());
+  std::string out = fmt::format("analysis of '{}' in {}: {} runs, model {} ({} terms)\n", a.options.response,
+                                a.data.source, fit.n_obs, a.options.model, fit.model.n_terms());
   for (const auto& f : a.data.factors) {
     out += fmt::format("  factor {}{}: coded -1 = {}, +1 = {}{}\n", f.name, f.unit.empty() ? "" : " [" + f.unit + "]",
                        cell(f.low), cell(f.high), f.coding == Coding::log ? " (log coding)" : "");
   }
-  if (!fit.aliased.empty()) out += fmt::format("  not estimable (aliased with earlier terms): {}\n", fmt::join(fit.aliased, ", "));
-  if (!a.eliminated.empty()) out += fmt::format("  removed by backward elimination: {}\n", fmt::join(a.eliminated, ", "));
+  if (!fit.aliased.empty())
+    out += fmt::format("  not estimable (aliased with earlier terms): {}\n", fmt::join(fit.aliased, ", "));
+  if (!a.eliminated.empty())
+    out += fmt::format("  removed by backward elimination: {}\n", fmt::join(a.eliminated, ", "));
   if (!a.fit_summary.empty()) {
     out += "\nfit summary\n";
     TextTable t({"model", "terms", "aliased", "seq. F", "seq. p", "lack-of-fit p", "R2", "adj R2", "pred R2", ""});
     for (const auto& r : a.fit_summary) {
-      t.row({r.model, std::to_string(r.n_terms), std::to_string(r.n_aliased), cell(r.sequential_f, 5), p_cell(r.sequential_p),
-             p_cell(r.lack_of_fit_p), cell(r.r2, 4), cell(r.adj_r2, 4), cell(r.pred_r2, 4), r.suggested ? "suggested" : ""});
+      t.row({r.model, std::to_string(r.n_terms), std::to_string(r.n_aliased), cell(r.sequential_f, 5),
+             p_cell(r.sequential_p), p_cell(r.lack_of_fit_p), cell(r.r2, 4), cell(r.adj_r2, 4), cell(r.pred_r2, 4),
+             r.suggested ? "suggested" : ""});
     }
     out += t.str();
   }
@@ -358,41 +408,45 @@ std::string to_text(const Analysis& a) {
   for (std::size_t i = 0; i < fit.coefficients.size(); ++i) {
     const auto& c = fit.coefficients[i];
     const std::string value = cell(std::abs(c.estimate), 5);
-    equation += i == 0 ? " " + cell(c.estimate, 5) : fmt::format(" {} {}*{}", c.estimate < 0 ? "-" : "+", value, c.term);
+    equation +=
+        i == 0 ? " " + cell(c.estimate, 5) : fmt::format(" {} {}*{}", c.estimate < 0 ? "-" : "+", value, c.term);
   }
   out += "  " + equation + "  (coded)\n";
   if (!fit.natural.empty()) {
     std::string natural = a.options.response + " =";
     for (std::size_t i = 0; i < fit.natural.size(); ++i) {
       const auto& c = fit.natural[i];
-      natural += i == 0 && c.term == "1" ? " " + cell(c.estimate, 6)
-                                          : fmt::format(" {} {}{}", c.estimate < 0 ? "-" : "+", cell(std::abs(c.estimate), 6),
-                                                        c.term == "1" ? "" : "*" + c.term);
+      natural += i == 0 && c.term == "1"
+                     ? " " + cell(c.estimate, 6)
+                     : fmt::format(" {} {}{}", c.estimate < 0 ? "-" : "+", cell(std::abs(c.estimate), 6),
+                                   c.term == "1" ? "" : "*" + c.term);
     }
     out += "  " + natural + "  (natural)\n";
   }
   out += "\nanalysis of variance\n" + anova_text(fit.anova);
-  out += fmt::format("  R2 = {}, adjusted R2 = {}, predicted R2 = {}, PRESS = {}, s = {}\n", cell(fit.r2, 5), cell(fit.adj_r2, 5),
-                     cell(fit.pred_r2, 5), cell(fit.press, 5), cell(fit.s, 5));
+  out += fmt::format("  R2 = {}, adjusted R2 = {}, predicted R2 = {}, PRESS = {}, s = {}\n", cell(fit.r2, 5),
+                     cell(fit.adj_r2, 5), cell(fit.pred_r2, 5), cell(fit.press, 5), cell(fit.s, 5));
   if (fit.curvature) {
     const auto& c = *fit.curvature;
-    out += fmt::format("  curvature: mean of factorial points {}, of centre points {}, SS {}, F {}, p {}\n", cell(c.mean_factorial),
-                       cell(c.mean_center), cell(c.ss), cell(c.f, 5), p_cell(c.p));
+    out += fmt::format("  curvature: mean of factorial points {}, of centre points {}, SS {}, F {}, p {}\n",
+                       cell(c.mean_factorial), cell(c.mean_center), cell(c.ss), cell(c.f, 5), p_cell(c.p));
   }
   if (!a.effects.empty()) {
     out += "\neffects (largest first)\n";
     std::vector<Effect> sorted = a.effects;
-    std::stable_sort(sorted.begin(), sorted.end(), [](const Effect& x, const Effect& y) { return std::abs(x.effect) > std::abs(y.effect); });
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [](const Effect& x, const Effect& y) { return std::abs(x.effect) > std::abs(y.effect); });
     TextTable t({"term", "effect", "coefficient", "SS", "% contribution", a.lenth ? "effect/PSE" : "t", "p", ""});
     for (const auto& e : sorted) {
-      t.row({e.term, cell(e.effect), cell(e.coefficient), cell(e.ss), fmt::format("{:.2f}", e.percent), cell(e.standardized, 4),
-             p_cell(e.p), e.significant ? "*" : ""});
+      t.row({e.term, cell(e.effect), cell(e.coefficient), cell(e.ss), fmt::format("{:.2f}", e.percent),
+             cell(e.standardized, 4), p_cell(e.p), e.significant ? "*" : ""});
     }
     out += t.str();
     if (a.lenth) {
       const auto& l = *a.lenth;
-      out += fmt::format("  Lenth: PSE = {}, df = {}, ME = {} (t = {}), SME = {} (t = {}), alpha = {}\n", cell(l.pse, 5),
-                         cell(l.df, 4), cell(l.me, 5), cell(l.t, 4), cell(l.sme, 5), cell(l.t_simultaneous, 4), l.alpha);
+      out +=
+          fmt::format("  Lenth: PSE = {}, df = {}, ME = {} (t = {}), SME = {} (t = {}), alpha = {}\n", cell(l.pse, 5),
+                      cell(l.df, 4), cell(l.me, 5), cell(l.t, 4), cell(l.sme, 5), cell(l.t_simultaneous, 4), l.alpha);
     }
   } else if (!a.contributions.empty()) {
     out += "\npercent contributions\n";
@@ -403,7 +457,8 @@ std::string to_text(const Analysis& a) {
   if (a.taguchi) {
     const auto& tg = *a.taguchi;
     out += fmt::format("\nTaguchi S/N ({}{}), grand mean S/N {} dB\n", to_string(tg.kind),
-                       tg.kind == SnKind::nominal_target ? fmt::format(", y0 = {}", cell(tg.target)) : "", cell(tg.grand_sn, 5));
+                       tg.kind == SnKind::nominal_target ? fmt::format(", y0 = {}", cell(tg.target)) : "",
+                       cell(tg.grand_sn, 5));
     std::size_t max_levels = 0;
     for (const auto& lt : tg.tables) max_levels = std::max(max_levels, lt.levels.size());
     for (const bool sn : {true, false}) {
@@ -413,7 +468,8 @@ std::string to_text(const Analysis& a) {
       TextTable t(header);
       for (std::size_t l = 0; l < max_levels; ++l) {
         std::vector<std::string> row{std::to_string(l + 1)};
-        for (const auto& lt : tg.tables) row.push_back(l < lt.levels.size() ? cell(sn ? lt.mean_sn[l] : lt.mean_response[l], 5) : "");
+        for (const auto& lt : tg.tables)
+          row.push_back(l < lt.levels.size() ? cell(sn ? lt.mean_sn[l] : lt.mean_response[l], 5) : "");
         t.row(row);
       }
       std::vector<std::string> delta{"delta"}, rank{"rank"};
@@ -426,10 +482,11 @@ std::string to_text(const Analysis& a) {
     }
     std::string optimum;
     for (std::size_t j = 0; j < tg.tables.size(); ++j) {
-      optimum += fmt::format("{}{} = {} (level {})", j ? ", " : "", tg.tables[j].factor, cell(tg.optimum[j]), tg.tables[j].best_level + 1);
+      optimum += fmt::format("{}{} = {} (level {})", j ? ", " : "", tg.tables[j].factor, cell(tg.optimum[j]),
+                             tg.tables[j].best_level + 1);
     }
-    out += fmt::format("  optimum (largest S/N): {}\n  predicted S/N at the optimum {} dB, predicted mean {}\n", optimum,
-                       cell(tg.predicted_sn, 5), cell(tg.predicted_mean, 5));
+    out += fmt::format("  optimum (largest S/N): {}\n  predicted S/N at the optimum {} dB, predicted mean {}\n",
+                       optimum, cell(tg.predicted_sn, 5), cell(tg.predicted_mean, 5));
     out += "ANOVA on S/N\n" + anova_text(tg.anova, &tg.percent);
   }
   return out;

@@ -17,28 +17,28 @@ namespace bfsi::doe {
 
 /// What to analyse and how.
 struct AnalysisOptions {
-  std::string response;               ///< the response column
-  std::vector<std::string> repeats;   ///< more columns with repeats of the response (Taguchi S/N)
-  std::string model = "2fi";          ///< see Model::parse
+  std::string response;              ///< the response column
+  std::vector<std::string> repeats;  ///< more columns with repeats of the response (Taguchi S/N)
+  std::string model = "2fi";         ///< see Model::parse
   /// The factor columns. Empty: every column NAME that has a NAME_coded column beside it (the CSV
   /// that `bfsi doe design` writes). A factor without a range takes it from the data.
   std::vector<Factor> factors;
-  bool coded_input = false;           ///< the factor columns hold coded values
-  double alpha = 0.05;                ///< significance level of the tests, Lenth and the Pareto line
-  bool backward = false;              ///< hierarchical backward elimination of the model
-  double alpha_out = 0.10;            ///< p-value above which backward elimination removes a term
+  bool coded_input = false;  ///< the factor columns hold coded values
+  double alpha = 0.05;       ///< significance level of the tests, Lenth and the Pareto line
+  bool backward = false;     ///< hierarchical backward elimination of the model
+  double alpha_out = 0.10;   ///< p-value above which backward elimination removes a term
   bool hierarchical = true;
-  std::optional<SnKind> sn;           ///< Taguchi S/N analysis of the response (and repeats)
-  double sn_target = 0.0;             ///< y0 of nominal-target
-  bool fit_summary = true;            ///< compare mean, linear, 2FI, quadratic, cubic
+  std::optional<SnKind> sn;  ///< Taguchi S/N analysis of the response (and repeats)
+  double sn_target = 0.0;    ///< y0 of nominal-target
+  bool fit_summary = true;   ///< compare mean, linear, 2FI, quadratic, cubic
 };
 
 /// The factor settings and responses read from a table.
 struct DesignData {
   std::string source;
-  std::vector<Factor> factors;  ///< with ranges (given, from the coded column, or from the data)
-  Matrix coded, natural;        ///< runs x factors
-  Vector y;                     ///< the response
+  std::vector<Factor> factors;               ///< with ranges (given, from the coded column, or from the data)
+  Matrix coded, natural;                     ///< runs x factors
+  Vector y;                                  ///< the response
   std::vector<std::vector<double>> repeats;  ///< per run: the response and its repeat columns
   std::vector<std::size_t> rows;  ///< row of the table of each run (rows with a missing response are dropped)
 };
@@ -67,12 +67,12 @@ struct Analysis {
   DesignData data;
   FitResult fit;
   bool two_level = false;
-  std::vector<Effect> effects;               ///< two-level designs
-  std::optional<LenthResult> lenth;          ///< saturated two-level fits
+  std::vector<Effect> effects;       ///< two-level designs
+  std::optional<LenthResult> lenth;  ///< saturated two-level fits
   std::vector<Contribution> contributions;
   std::vector<FitSummaryRow> fit_summary;
-  std::vector<std::string> eliminated;       ///< backward elimination, in order
-  std::vector<LevelMeans> main_effects;      ///< factors with at most 7 distinct levels
+  std::vector<std::string> eliminated;   ///< backward elimination, in order
+  std::vector<LevelMeans> main_effects;  ///< factors with at most 7 distinct levels
   std::vector<InteractionMeans> interactions;
   std::optional<TaguchiResult> taguchi;
 };

@@ -20,7 +20,8 @@ std::vector<std::size_t> seeded_permutation(std::size_t n, std::uint64_t seed) {
   std::mt19937_64 engine(seed);
   for (std::size_t i = n; i > 1; --i) {
     const std::uint64_t bound = i;
-    const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % bound;
+    const std::uint64_t limit =
+        std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % bound;
     std::uint64_t draw = engine();
     while (draw >= limit) draw = engine();
     std::swap(order[i - 1], order[draw % bound]);
@@ -30,7 +31,8 @@ std::vector<std::size_t> seeded_permutation(std::size_t n, std::uint64_t seed) {
 
 Design finish_design(std::string type, std::vector<Factor> factors, const Matrix& coded_base,
                      std::vector<std::string> point_type, const DesignOptions& options, const Matrix* natural_base) {
-  if (options.replicates < 1) throw core::InputError(fmt::format("replicates = {}: must be at least 1", options.replicates));
+  if (options.replicates < 1)
+    throw core::InputError(fmt::format("replicates = {}: must be at least 1", options.replicates));
   if (options.replicates > 10000 || options.center_points > 100000) {
     throw core::InputError(fmt::format("replicates = {}, center points = {}: at most 10000 and 100000",
                                        options.replicates, options.center_points));
@@ -40,8 +42,8 @@ Design finish_design(std::string type, std::vector<Factor> factors, const Matrix
   }
   for (const auto& factor : factors) {
     if (!factor.has_range()) {
-      throw core::InputError(fmt::format("factor '{}' needs a range (NAME=LOW:HIGH) or levels to build a design",
-                                         factor.name));
+      throw core::InputError(
+          fmt::format("factor '{}' needs a range (NAME=LOW:HIGH) or levels to build a design", factor.name));
     }
   }
   if (static_cast<double>(coded_base.rows()) * options.replicates * static_cast<double>(factors.size()) > 5e7) {
@@ -59,8 +61,8 @@ Design finish_design(std::string type, std::vector<Factor> factors, const Matrix
       const Eigen::Index row = r * base + i;
       coded.row(row) = coded_base.row(i);
       for (Eigen::Index j = 0; j < k; ++j) {
-        natural(row, j) = natural_base ? (*natural_base)(i, j)
-                                       : factors[static_cast<std::size_t>(j)].to_natural(coded_base(i, j));
+        natural(row, j) =
+            natural_base ? (*natural_base)(i, j) : factors[static_cast<std::size_t>(j)].to_natural(coded_base(i, j));
       }
       std_order[static_cast<std::size_t>(row)] = static_cast<int>(row + 1);
       types[static_cast<std::size_t>(row)] = point_type.at(static_cast<std::size_t>(i));
@@ -129,7 +131,8 @@ std::string Design::to_text() const {
   }
   std::vector<std::string> header{"run", "std", "type"};
   for (std::size_t j = 0; j < factors.size(); ++j) {
-    header.push_back(factors[j].unit.empty() ? factors[j].name : fmt::format("{} [{}]", factors[j].name, factors[j].unit));
+    header.push_back(factors[j].unit.empty() ? factors[j].name
+                                             : fmt::format("{} [{}]", factors[j].name, factors[j].unit));
   }
   for (const auto& f : factors) header.push_back(f.name + " (coded)");
   TextTable table(header);

@@ -14,10 +14,10 @@ namespace bfsi::doe {
 
 /// Replicates, centre points and randomisation, applied to any design after its base runs are built.
 struct DesignOptions {
-  int replicates = 1;        ///< copies of the base runs (std order continues across copies)
-  int center_points = 0;     ///< runs at coded 0 for every factor, appended after the replicates
-  bool randomize = false;    ///< shuffle the run order
-  std::uint64_t seed = 1;    ///< seed of the shuffle (and of random designs)
+  int replicates = 1;      ///< copies of the base runs (std order continues across copies)
+  int center_points = 0;   ///< runs at coded 0 for every factor, appended after the replicates
+  bool randomize = false;  ///< shuffle the run order
+  std::uint64_t seed = 1;  ///< seed of the shuffle (and of random designs)
 };
 
 /// What a 2^(k-p) fraction confounds.
@@ -31,13 +31,13 @@ struct FractionInfo {
 
 /// A design: one row per run, in run order.
 struct Design {
-  std::string type;               ///< "full-factorial", "taguchi-L8", "ccd-circumscribed", ...
+  std::string type;  ///< "full-factorial", "taguchi-L8", "ccd-circumscribed", ...
   std::vector<Factor> factors;
-  Matrix coded;                   ///< n_runs x n_factors, coded units
-  Matrix natural;                 ///< n_runs x n_factors, natural units
-  std::vector<int> std_order;     ///< 1-based standard order of each run
+  Matrix coded;                         ///< n_runs x n_factors, coded units
+  Matrix natural;                       ///< n_runs x n_factors, natural units
+  std::vector<int> std_order;           ///< 1-based standard order of each run
   std::vector<std::string> point_type;  ///< "factorial", "center", "axial", "edge", "array", "sample"
-  std::vector<std::string> notes; ///< lines printed above the table (array columns, alpha, ...)
+  std::vector<std::string> notes;       ///< lines printed above the table (array columns, alpha, ...)
   std::optional<FractionInfo> fraction;
 
   std::size_t n_runs() const { return static_cast<std::size_t>(coded.rows()); }

@@ -13,8 +13,17 @@
 namespace bfsi::doe {
 
 std::vector<std::string> design_types() {
-  return {"full-factorial", "general-factorial", "fractional-factorial", "plackett-burman", "taguchi", "ccd",
-          "box-behnken", "lhs", "lhs-maximin", "sobol", "halton"};
+  return {"full-factorial",
+          "general-factorial",
+          "fractional-factorial",
+          "plackett-burman",
+          "taguchi",
+          "ccd",
+          "box-behnken",
+          "lhs",
+          "lhs-maximin",
+          "sobol",
+          "halton"};
 }
 
 Design build_design(const DesignSpec& spec) {
@@ -27,7 +36,8 @@ Design build_design(const DesignSpec& spec) {
   if (type == "general-factorial") return general_factorial(spec.factors, spec.options);
   if (type == "fractional-factorial") {
     if (!spec.generators.empty()) return fractional_factorial(spec.factors, spec.generators, spec.options);
-    if (spec.fraction == 0) throw core::InputError("fractional-factorial needs generators or a fraction p (--fraction)");
+    if (spec.fraction == 0)
+      throw core::InputError("fractional-factorial needs generators or a fraction p (--fraction)");
     return fractional_factorial(spec.factors, default_generators(spec.factors.size(), spec.fraction), spec.options);
   }
   if (type == "plackett-burman") return plackett_burman(spec.factors, spec.runs, spec.options);
@@ -50,7 +60,8 @@ Design build_design(const DesignSpec& spec) {
     return box_behnken(spec.factors, centres, options);
   }
   if (type == "lhs") return latin_hypercube(spec.factors, runs("lhs"), false, spec.options.seed, spec.options);
-  if (type == "lhs-maximin") return latin_hypercube(spec.factors, runs("lhs-maximin"), true, spec.options.seed, spec.options);
+  if (type == "lhs-maximin")
+    return latin_hypercube(spec.factors, runs("lhs-maximin"), true, spec.options.seed, spec.options);
   if (type == "sobol") return sobol_points(spec.factors, runs("sobol"), 0, spec.options);
   if (type == "halton") return halton_points(spec.factors, runs("halton"), spec.options);
   const auto types = design_types();

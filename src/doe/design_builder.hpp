@@ -10,7 +10,7 @@ namespace bfsi::doe {
 
 /// Everything that selects and shapes a design.
 struct DesignSpec {
-  std::string type;                     ///< one of design_types()
+  std::string type;  ///< one of design_types()
   std::vector<Factor> factors;
   DesignOptions options;                ///< replicates, centre points, randomisation, seed
   std::vector<std::string> generators;  ///< fractional: "D=ABC", ... (empty: default for `fraction`)
@@ -19,7 +19,7 @@ struct DesignSpec {
   std::vector<int> columns;             ///< taguchi: column of each factor (1-based)
   std::size_t runs = 0;                 ///< plackett-burman (0: smallest), lhs, sobol, halton
   std::string ccd_variant = "circumscribed";
-  double alpha = 0.0;                   ///< ccd axial distance (0: rotatable)
+  double alpha = 0.0;  ///< ccd axial distance (0: rotatable)
 };
 
 /// full-factorial, general-factorial, fractional-factorial, plackett-burman, taguchi, ccd,

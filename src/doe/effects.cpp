@@ -82,8 +82,9 @@ std::vector<Effect> two_level_effects(const FitResult& fit, double alpha, std::o
     const boost::math::students_t dist(lenth_out->df);
     for (auto& e : effects) {
       e.standardized = lenth_out->pse > 0 ? e.effect / lenth_out->pse : std::numeric_limits<double>::quiet_NaN();
-      e.p = std::isfinite(e.standardized) ? 2.0 * boost::math::cdf(boost::math::complement(dist, std::abs(e.standardized)))
-                                          : std::numeric_limits<double>::quiet_NaN();
+      e.p = std::isfinite(e.standardized)
+                ? 2.0 * boost::math::cdf(boost::math::complement(dist, std::abs(e.standardized)))
+                : std::numeric_limits<double>::quiet_NaN();
     }
   }
   for (auto& e : effects) e.significant = std::isfinite(e.p) && e.p < alpha;
@@ -93,7 +94,8 @@ std::vector<Effect> two_level_effects(const FitResult& fit, double alpha, std::o
 std::vector<Contribution> contributions(const FitResult& fit) {
   std::vector<Contribution> out;
   for (const auto& row : fit.anova) {
-    if (row.source == "Model" || row.source == "Total" || row.source == "Lack of fit" || row.source == "Pure error") continue;
+    if (row.source == "Model" || row.source == "Total" || row.source == "Lack of fit" || row.source == "Pure error")
+      continue;
     if (row.source == "Residual" && row.df <= 0) continue;
     out.push_back({row.source, row.ss, fit.ss_total > 0 ? 100.0 * row.ss / fit.ss_total : 0.0});
   }

@@ -31,8 +31,8 @@ void check_factor(Factor& factor, const std::string& where) {
   if (factor.name.empty()) throw core::InputError(fmt::format("{}: a factor needs a name", where));
   for (char c : factor.name) {
     if (c == ',' || c == ':' || c == '+' || c == '=' || c == '^' || std::isspace(static_cast<unsigned char>(c))) {
-      throw core::InputError(fmt::format("{}: factor name '{}' may not hold spaces or any of , : + = ^", where,
-                                         factor.name));
+      throw core::InputError(
+          fmt::format("{}: factor name '{}' may not hold spaces or any of , : + = ^", where, factor.name));
     }
   }
   if (!factor.levels.empty()) {
@@ -58,15 +58,17 @@ void check_factor(Factor& factor, const std::string& where) {
     const bool positive = (!given_low || (factor.low > 0 && factor.high > 0)) &&
                           std::all_of(factor.levels.begin(), factor.levels.end(), [](double v) { return v > 0; });
     if (!positive) {
-      throw core::InputError(fmt::format("{}: factor '{}' has log coding, so its values must be > 0", where,
-                                         factor.name));
+      throw core::InputError(
+          fmt::format("{}: factor '{}' has log coding, so its values must be > 0", where, factor.name));
     }
   }
 }
 
 }  // namespace
 
-std::string to_string(Coding coding) { return coding == Coding::log ? "log" : "linear"; }
+std::string to_string(Coding coding) {
+  return coding == Coding::log ? "log" : "linear";
+}
 
 Coding parse_coding(std::string_view text) {
   if (text == "linear") return Coding::linear;
@@ -74,9 +76,13 @@ Coding parse_coding(std::string_view text) {
   throw core::InputError(fmt::format("coding '{}': expected linear or log", text));
 }
 
-bool Factor::has_range() const { return std::isfinite(low) && std::isfinite(high); }
+bool Factor::has_range() const {
+  return std::isfinite(low) && std::isfinite(high);
+}
 
-std::size_t Factor::n_levels() const { return levels.empty() ? 2 : levels.size(); }
+std::size_t Factor::n_levels() const {
+  return levels.empty() ? 2 : levels.size();
+}
 
 double Factor::level(std::size_t index) const {
   if (!levels.empty()) return levels.at(index);
@@ -114,7 +120,8 @@ Factor parse_factor(std::string_view spec) {
   std::string head = core::trim(spec.substr(0, equals));
   const auto bracket = head.find('[');
   if (bracket != std::string::npos) {
-    if (head.back() != ']') throw core::InputError(where + ": the unit goes in brackets after the name, L[m]=0.36:0.54");
+    if (head.back() != ']')
+      throw core::InputError(where + ": the unit goes in brackets after the name, L[m]=0.36:0.54");
     factor.unit = head.substr(bracket + 1, head.size() - bracket - 2);
     head = core::trim(head.substr(0, bracket));
   }
@@ -150,7 +157,8 @@ std::vector<Factor> parse_factors(const std::vector<std::string>& specs) {
     }
   }
   for (const auto& factor : factors) {
-    if (!names.insert(factor.name).second) throw core::InputError(fmt::format("factor '{}' is given twice", factor.name));
+    if (!names.insert(factor.name).second)
+      throw core::InputError(fmt::format("factor '{}' is given twice", factor.name));
   }
   return factors;
 }

@@ -59,8 +59,10 @@ Word parse_generator(const std::string& text, std::size_t k, std::size_t& genera
     right |= 1u << j;
   }
   if (std::popcount(right) < 2) {
-    throw core::InputError(fmt::format("generator '{}': the word needs at least two letters, or the factor is "
-                                       "aliased with a main effect", text));
+    throw core::InputError(
+        fmt::format("generator '{}': the word needs at least two letters, or the factor is "
+                    "aliased with a main effect",
+                    text));
   }
   if (right & (1u << generated)) {
     throw core::InputError(fmt::format("generator '{}': the generated factor cannot appear on the right", text));
@@ -85,7 +87,9 @@ std::vector<Word> defining_group(const std::vector<Word>& generators) {
   return group;
 }
 
-std::string signed_word(const Word& w) { return (w.sign < 0 ? "-" : "") + word_letters(w.mask); }
+std::string signed_word(const Word& w) {
+  return (w.sign < 0 ? "-" : "") + word_letters(w.mask);
+}
 
 // Textbook minimum-aberration generators (Montgomery, Table 8.14), keyed by (k, p).
 const std::map<std::pair<std::size_t, std::size_t>, std::vector<std::string>>& generator_table() {
@@ -191,8 +195,8 @@ FractionInfo analyse_fraction(std::size_t k, const std::vector<std::string>& gen
     std::size_t g = 0;
     parse_generator(generators[i], k, g);
     if ((words[i].mask & ~(1u << g)) & generated_mask) {
-      throw core::InputError(fmt::format("generator '{}': the right side may use only base (not generated) factors",
-                                         generators[i]));
+      throw core::InputError(
+          fmt::format("generator '{}': the right side may use only base (not generated) factors", generators[i]));
     }
   }
   const auto group = defining_group(words);
@@ -272,8 +276,10 @@ Design fractional_factorial(std::vector<Factor> factors, const std::vector<std::
 
 std::vector<std::string> search_min_aberration(std::size_t k, std::size_t p) {
   if (k < 3 || k > k_max_fractional || p < 1 || p >= k || (std::size_t{1} << (k - p)) <= k) {
-    throw core::InputError(fmt::format("no 2^({}-{}) fraction of resolution III or more exists (needs 2^(k-p) > k, "
-                                       "3 <= k <= {})", k, p, k_max_fractional));
+    throw core::InputError(
+        fmt::format("no 2^({}-{}) fraction of resolution III or more exists (needs 2^(k-p) > k, "
+                    "3 <= k <= {})",
+                    k, p, k_max_fractional));
   }
   const std::size_t base = k - p;
   std::vector<std::uint32_t> candidates;  // words over the base factors with at least two letters

@@ -13,10 +13,12 @@
 namespace bfsi::doe {
 
 std::vector<InverseSolution> solve_for_factor(const Surrogate& surrogate, std::size_t factor, double target,
-                                              const Vector& point, double coded_low, double coded_high, std::size_t n_scan) {
+                                              const Vector& point, double coded_low, double coded_high,
+                                              std::size_t n_scan) {
   if (factor >= surrogate.factors.size()) throw core::LogicError("solve_for_factor: factor index");
   if (!(coded_high > coded_low) || !std::isfinite(coded_low) || !std::isfinite(coded_high)) {
-    throw core::InputError(fmt::format("solve: the range of '{}' must have low < high", surrogate.factors[factor].name));
+    throw core::InputError(
+        fmt::format("solve: the range of '{}' must have low < high", surrogate.factors[factor].name));
   }
   if (!std::isfinite(target)) throw core::InputError("solve: the target must be a finite number");
   Vector x = point;
@@ -45,16 +47,18 @@ std::vector<InverseSolution> solve_for_factor(const Surrogate& surrogate, std::s
       roots.push_back(b);
     } else if (std::abs(ga) > 1e-14 * scale && (ga < 0) != (gb < 0)) {
       boost::uintmax_t iterations = 200;
-      const auto bracket = boost::math::tools::toms748_solve(g, a, b, ga, gb, boost::math::tools::eps_tolerance<double>(50),
-                                                             iterations);
+      const auto bracket =
+          boost::math::tools::toms748_solve(g, a, b, ga, gb, boost::math::tools::eps_tolerance<double>(50), iterations);
       roots.push_back(0.5 * (bracket.first + bracket.second));
     }
     a = b;
     ga = gb;
   }
   if (roots.size() > 100) {
-    throw core::InputError(fmt::format("solve: the response equals {} over whole stretches of '{}' (it hardly depends on "
-                                       "it there): no isolated solution", target, surrogate.factors[factor].name));
+    throw core::InputError(
+        fmt::format("solve: the response equals {} over whole stretches of '{}' (it hardly depends on "
+                    "it there): no isolated solution",
+                    target, surrogate.factors[factor].name));
   }
   std::vector<InverseSolution> out;
   const Factor& f = surrogate.factors[factor];

@@ -1,4 +1,5 @@
-// Polynomial models in coded factors: linear, two-factor interaction, quadratic, full and custom term lists (Eqs. 24-26).
+// Polynomial models in coded factors: linear, two-factor interaction, quadratic, full and custom term lists (Eqs.
+// 24-26).
 #include "doe/model.hpp"
 
 #include <fmt/format.h>
@@ -133,7 +134,8 @@ Model Model::parse(const std::string& spec_text, const std::vector<std::string>&
       }
     }
   } else {
-    if (spec.empty()) throw core::InputError("model '': expected linear, 2fi, quadratic, cubic, full or terms like A+B+A:B");
+    if (spec.empty())
+      throw core::InputError("model '': expected linear, 2fi, quadratic, cubic, full or terms like A+B+A:B");
     for (const auto& raw : core::split(spec, '+')) {
       const std::string part = core::trim(raw);
       if (part.empty()) throw core::InputError(fmt::format("model '{}': an empty term (two '+' in a row?)", spec));
@@ -141,8 +143,10 @@ Model Model::parse(const std::string& spec_text, const std::vector<std::string>&
       if (part.find('*') != std::string::npos) {
         // A*B*C: every product of a non-empty subset of the factors.
         std::vector<std::size_t> members;
-        for (const auto& token : core::split(part, '*')) members.push_back(resolve_factor(core::trim(token), names, spec));
-        if (members.size() > 15) throw core::InputError(fmt::format("model '{}': too many factors in '{}'", spec, part));
+        for (const auto& token : core::split(part, '*'))
+          members.push_back(resolve_factor(core::trim(token), names, spec));
+        if (members.size() > 15)
+          throw core::InputError(fmt::format("model '{}': too many factors in '{}'", spec, part));
         for (std::uint32_t mask = 1; mask < (1u << members.size()); ++mask) {
           Term t = single(k, {});
           for (std::size_t m = 0; m < members.size(); ++m) {

@@ -1,4 +1,5 @@
-// Polynomial models in coded factors: linear, two-factor interaction, quadratic, full and custom term lists (Eqs. 24-26).
+// Polynomial models in coded factors: linear, two-factor interaction, quadratic, full and custom term lists (Eqs.
+// 24-26).
 #pragma once
 
 #include <string>
@@ -24,7 +25,7 @@ struct Term {
 
 /// The terms of a model (intercept first) over named factors.
 class Model {
-public:
+ public:
   Model() = default;
   Model(std::vector<Term> terms, std::vector<std::string> factor_names, std::string spec = "custom");
 
@@ -54,7 +55,7 @@ public:
   /// Adds the missing lower-order parents of every term (hierarchy).
   Model hierarchical() const;
 
-private:
+ private:
   std::vector<Term> terms_;
   std::vector<std::string> factor_names_;
   std::string spec_;

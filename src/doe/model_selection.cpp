@@ -16,8 +16,9 @@ FitResult backward_elimination(const Model& start, const Matrix& coded, const Ve
   removed.clear();
   FitResult fit = fit_model(start, coded, y, factors);
   if (fit.df_residual <= 0) {
-    throw core::InputError("backward elimination needs residual degrees of freedom: the model is saturated "
-                           "(use a smaller --model, or Lenth's method on the effects)");
+    throw core::InputError(
+        "backward elimination needs residual degrees of freedom: the model is saturated "
+        "(use a smaller --model, or Lenth's method on the effects)");
   }
   while (fit.model.n_terms() > 1) {
     std::size_t worst = fit.model.n_terms();

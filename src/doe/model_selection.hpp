@@ -18,16 +18,16 @@ FitResult backward_elimination(const Model& start, const Matrix& coded, const Ve
 /// One line of the fit summary: a model of the sequence mean, linear, 2FI, quadratic, cubic.
 struct FitSummaryRow {
   std::string model;
-  std::size_t n_terms = 0;        ///< estimable terms
-  std::size_t n_aliased = 0;      ///< terms the design cannot estimate
+  std::size_t n_terms = 0;                    ///< estimable terms
+  std::size_t n_aliased = 0;                  ///< terms the design cannot estimate
   double sequential_f = 0, sequential_p = 0;  ///< extra SS over the previous model, vs this model's MSE
-  double lack_of_fit_p = 0;       ///< NaN without pure error
+  double lack_of_fit_p = 0;                   ///< NaN without pure error
   double r2 = 0, adj_r2 = 0, pred_r2 = 0;
-  bool suggested = false;         ///< highest non-aliased model whose sequential p < alpha
+  bool suggested = false;  ///< highest non-aliased model whose sequential p < alpha
 };
 
 /// Fits mean, linear, 2FI, quadratic and cubic models and compares them side by side.
-std::vector<FitSummaryRow> fit_summary(const Matrix& coded, const Vector& y, const std::vector<std::string>& factor_names,
-                                       double alpha = 0.05);
+std::vector<FitSummaryRow> fit_summary(const Matrix& coded, const Vector& y,
+                                       const std::vector<std::string>& factor_names, double alpha = 0.05);
 
 }  // namespace bfsi::doe

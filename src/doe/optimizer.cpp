@@ -32,9 +32,12 @@ struct Problem {
     if (objs.size() == 1) {
       const double y = objs[0].surrogate.value(p);
       switch (objs[0].goal) {
-        case Goal::minimize: return y;
-        case Goal::maximize: return -y;
-        case Goal::target: return (y - objs[0].target) * (y - objs[0].target);
+        case Goal::minimize:
+          return y;
+        case Goal::maximize:
+          return -y;
+        case Goal::target:
+          return (y - objs[0].target) * (y - objs[0].target);
       }
     }
     // -log of the composite desirability, with a floor so that the search still sees a slope where
@@ -56,9 +59,12 @@ double nlopt_cost(unsigned n, const double* x, double* grad, void* data) {
 
 std::string to_string(Goal goal) {
   switch (goal) {
-    case Goal::minimize: return "min";
-    case Goal::maximize: return "max";
-    case Goal::target: return "target";
+    case Goal::minimize:
+      return "min";
+    case Goal::maximize:
+      return "max";
+    case Goal::target:
+      return "target";
   }
   return "min";
 }
@@ -96,13 +102,15 @@ OptimizeResult optimize(std::vector<Objective> objectives, const OptimizeOptions
   for (const auto& o : objectives) {
     if (o.surrogate.factors.size() != k) throw core::InputError("optimize: every response must use the same factors");
     if (o.goal == Goal::target && !std::isfinite(o.target)) {
-      throw core::InputError(fmt::format("optimize: response '{}' has goal target but no target value", o.surrogate.response));
+      throw core::InputError(
+          fmt::format("optimize: response '{}' has goal target but no target value", o.surrogate.response));
     }
   }
   Vector lo = options.coded_low.size() ? options.coded_low : Vector::Constant(static_cast<Eigen::Index>(k), -1.0);
   Vector hi = options.coded_high.size() ? options.coded_high : Vector::Constant(static_cast<Eigen::Index>(k), 1.0);
-  Vector fixed = options.fixed.size() ? options.fixed
-                                      : Vector::Constant(static_cast<Eigen::Index>(k), std::numeric_limits<double>::quiet_NaN());
+  Vector fixed = options.fixed.size()
+                     ? options.fixed
+                     : Vector::Constant(static_cast<Eigen::Index>(k), std::numeric_limits<double>::quiet_NaN());
   Problem problem;
   problem.objectives = &objectives;
   problem.base = Vector::Zero(static_cast<Eigen::Index>(k));
@@ -201,12 +209,14 @@ OptimizeResult optimize(std::vector<Objective> objectives, const OptimizeOptions
   }
   result.coded = best;
   result.natural.resize(static_cast<Eigen::Index>(k));
-  for (std::size_t j = 0; j < k; ++j) result.natural(static_cast<Eigen::Index>(j)) = factors[j].to_natural(best(static_cast<Eigen::Index>(j)));
+  for (std::size_t j = 0; j < k; ++j)
+    result.natural(static_cast<Eigen::Index>(j)) = factors[j].to_natural(best(static_cast<Eigen::Index>(j)));
   double log_sum = 0;
   for (const auto& o : objectives) {
     const double y = o.surrogate.value(best);
     result.responses.push_back(y);
-    const double d = std::isfinite(o.low) && std::isfinite(o.high) ? desirability(o, y) : std::numeric_limits<double>::quiet_NaN();
+    const double d =
+        std::isfinite(o.low) && std::isfinite(o.high) ? desirability(o, y) : std::numeric_limits<double>::quiet_NaN();
     result.desirabilities.push_back(d);
     log_sum += std::log(std::max(d, 1e-300));
   }

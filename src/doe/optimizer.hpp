@@ -40,10 +40,10 @@ struct OptimizeOptions {
 
 struct OptimizeResult {
   Vector coded, natural;
-  std::vector<double> responses;      ///< each objective's response at the optimum
-  std::vector<double> desirabilities; ///< each objective's desirability (multi-response)
-  double desirability = 0;            ///< composite (geometric mean); 1 objective: its own
-  double objective_value = 0;         ///< the minimised quantity
+  std::vector<double> responses;       ///< each objective's response at the optimum
+  std::vector<double> desirabilities;  ///< each objective's desirability (multi-response)
+  double desirability = 0;             ///< composite (geometric mean); 1 objective: its own
+  double objective_value = 0;          ///< the minimised quantity
   std::size_t evaluations = 0;
   std::string method;
 };

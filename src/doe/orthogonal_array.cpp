@@ -1,4 +1,5 @@
-// Orthogonal arrays: Taguchi's L4 ... L32 with factor-to-column assignment and interaction columns, and Plackett-Burman.
+// Orthogonal arrays: Taguchi's L4 ... L32 with factor-to-column assignment and interaction columns, and
+// Plackett-Burman.
 #include "doe/orthogonal_array.hpp"
 
 #include <fmt/format.h>
@@ -52,7 +53,8 @@ OrthogonalArray prime_array(int s, int basics, const std::vector<std::vector<int
     }
     for (std::size_t c = 0; c < forms.size(); ++c) {
       int value = 0;
-      for (int b = 0; b < basics; ++b) value += forms[c][static_cast<std::size_t>(b)] * digits[static_cast<std::size_t>(b)];
+      for (int b = 0; b < basics; ++b)
+        value += forms[c][static_cast<std::size_t>(b)] * digits[static_cast<std::size_t>(b)];
       array.levels(r, static_cast<Eigen::Index>(c)) = value % s;
     }
   }
@@ -106,13 +108,15 @@ bool OrthogonalArray::two_level() const {
 int OrthogonalArray::interaction_column(int a, int b) const {
   const bool power_of_two = std::has_single_bit(n_runs()) && n_runs() >= 4;
   if (!two_level() || !power_of_two || name.rfind("PB", 0) == 0) {
-    throw core::InputError(fmt::format("{} has no triangular interaction table (only the two-level L4, L8, L16, "
-                                       "L32 have one)", name));
+    throw core::InputError(
+        fmt::format("{} has no triangular interaction table (only the two-level L4, L8, L16, "
+                    "L32 have one)",
+                    name));
   }
   const int columns = static_cast<int>(n_columns());
   if (a < 1 || b < 1 || a > columns || b > columns || a == b) {
-    throw core::InputError(fmt::format("{}: interaction of columns {} and {}: need two different columns in 1..{}",
-                                       name, a, b, columns));
+    throw core::InputError(
+        fmt::format("{}: interaction of columns {} and {}: need two different columns in 1..{}", name, a, b, columns));
   }
   return a ^ b;
 }
@@ -132,8 +136,19 @@ OrthogonalArray taguchi_array(const std::string& name) {
   if (key == "L27") {
     // Basic columns 1, 2 and 5, as in Taguchi's L27; the others are their GF(3) combinations.
     return prime_array(3, 3,
-                       {{1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 1, 0}, {0, 0, 1}, {1, 0, 1}, {2, 0, 1}, {0, 1, 1},
-                        {1, 1, 1}, {2, 1, 1}, {0, 2, 1}, {1, 2, 1}, {2, 2, 1}},
+                       {{1, 0, 0},
+                        {0, 1, 0},
+                        {1, 1, 0},
+                        {2, 1, 0},
+                        {0, 0, 1},
+                        {1, 0, 1},
+                        {2, 0, 1},
+                        {0, 1, 1},
+                        {1, 1, 1},
+                        {2, 1, 1},
+                        {0, 2, 1},
+                        {1, 2, 1},
+                        {2, 2, 1}},
                        "L27");
   }
   if (key == "L16(4^5)") return four_level_l16();
@@ -153,11 +168,21 @@ OrthogonalArray plackett_burman_array(std::size_t n_runs) {
   // Generating rows of Plackett & Burman (1946), '+' high, '-' low.
   const char* generator = nullptr;
   switch (n_runs) {
-    case 8: generator = "+++-+--"; break;
-    case 12: generator = "++-+++---+-"; break;
-    case 16: generator = "++++-+-++--+---"; break;
-    case 20: generator = "++--++++-+-+----++-"; break;
-    case 24: generator = "+++++-+-++--++--+-+----"; break;
+    case 8:
+      generator = "+++-+--";
+      break;
+    case 12:
+      generator = "++-+++---+-";
+      break;
+    case 16:
+      generator = "++++-+-++--+---";
+      break;
+    case 20:
+      generator = "++--++++-+-+----++-";
+      break;
+    case 24:
+      generator = "+++++-+-++--++--+-+----";
+      break;
     default:
       throw core::InputError(fmt::format("Plackett-Burman designs have 8, 12, 16, 20 or 24 runs, not {}", n_runs));
   }
@@ -196,8 +221,8 @@ Design from_array(std::vector<Factor> factors, const OrthogonalArray& array, std
   for (std::size_t j = 0; j < k; ++j) {
     const int c = columns[j];
     if (c < 1 || static_cast<std::size_t>(c) > array.n_columns()) {
-      throw core::InputError(fmt::format("{}: column {} for factor '{}' is not in 1..{}", type, c, factors[j].name,
-                                         array.n_columns()));
+      throw core::InputError(
+          fmt::format("{}: column {} for factor '{}' is not in 1..{}", type, c, factors[j].name, array.n_columns()));
     }
     const auto needed = static_cast<std::size_t>(array.column_levels[static_cast<std::size_t>(c - 1)]);
     if (factors[j].n_levels() != needed) {
@@ -230,12 +255,13 @@ Design from_array(std::vector<Factor> factors, const OrthogonalArray& array, std
         for (std::size_t j = 0; j < k; ++j) {
           if (columns[j] == column) clash = fmt::format(" (confounded with factor {})", factors[j].name);
         }
-        notes.push_back(fmt::format("interaction {} x {} -> column {}{}", factors[a].name, factors[b].name, column, clash));
+        notes.push_back(
+            fmt::format("interaction {} x {} -> column {}{}", factors[a].name, factors[b].name, column, clash));
       }
     }
   }
-  Design design = finish_design(type, std::move(factors), coded, std::vector<std::string>(static_cast<std::size_t>(n),
-                                "array"), options, &natural);
+  Design design = finish_design(type, std::move(factors), coded,
+                                std::vector<std::string>(static_cast<std::size_t>(n), "array"), options, &natural);
   design.notes.insert(design.notes.begin(), notes.begin(), notes.end());
   return design;
 }
@@ -257,7 +283,8 @@ Design plackett_burman(std::vector<Factor> factors, std::size_t n_runs, const De
         break;
       }
     }
-    if (n_runs == 0) throw core::InputError(fmt::format("Plackett-Burman designs here take up to 23 factors, not {}", k));
+    if (n_runs == 0)
+      throw core::InputError(fmt::format("Plackett-Burman designs here take up to 23 factors, not {}", k));
   }
   const OrthogonalArray array = plackett_burman_array(n_runs);
   return from_array(std::move(factors), array, {}, options, fmt::format("plackett-burman {}", n_runs));

@@ -1,4 +1,5 @@
-// Orthogonal arrays: Taguchi's L4 ... L32 with factor-to-column assignment and interaction columns, and Plackett-Burman.
+// Orthogonal arrays: Taguchi's L4 ... L32 with factor-to-column assignment and interaction columns, and
+// Plackett-Burman.
 #pragma once
 
 #include <string>
@@ -12,9 +13,9 @@ namespace bfsi::doe {
 
 /// An orthogonal array: levels 0 .. s-1 in each column, rows in the array's standard order.
 struct OrthogonalArray {
-  std::string name;                  ///< "L8", "L16(4^5)", "PB12"
-  Eigen::MatrixXi levels;            ///< n_runs x n_columns, 0-based levels
-  std::vector<int> column_levels;    ///< number of levels of each column
+  std::string name;                ///< "L8", "L16(4^5)", "PB12"
+  Eigen::MatrixXi levels;          ///< n_runs x n_columns, 0-based levels
+  std::vector<int> column_levels;  ///< number of levels of each column
 
   std::size_t n_runs() const { return static_cast<std::size_t>(levels.rows()); }
   std::size_t n_columns() const { return static_cast<std::size_t>(levels.cols()); }

@@ -4,8 +4,8 @@
 #include <boost/math/distributions/fisher_f.hpp>
 #include <boost/math/distributions/students_t.hpp>
 
-#include <Eigen/QR>
 #include <fmt/format.h>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -149,7 +149,8 @@ FitResult fit_model(const Model& full_model, const Matrix& coded, const Vector& 
   fit.model = Model(terms, full_model.factor_names(), full_model.spec());
   const auto p = static_cast<Eigen::Index>(terms.size());
   Matrix x(n, p);
-  for (Eigen::Index c = 0; c < p; ++c) x.col(c) = x_full.col(static_cast<Eigen::Index>(kept[static_cast<std::size_t>(c)]));
+  for (Eigen::Index c = 0; c < p; ++c)
+    x.col(c) = x_full.col(static_cast<Eigen::Index>(kept[static_cast<std::size_t>(c)]));
 
   const Eigen::HouseholderQR<Matrix> qr(x);
   const Matrix r = qr.matrixQR().topRows(p).triangularView<Eigen::Upper>();
@@ -276,7 +277,8 @@ FitResult fit_model(const Model& full_model, const Matrix& coded, const Vector& 
 
   // R^2, adjusted R^2 and predicted R^2 from PRESS = sum (e_i / (1 - h_ii))^2.
   fit.r2 = fit.ss_total > 0 ? ss_model / fit.ss_total : kNaN;
-  fit.adj_r2 = fit.df_residual > 0 && fit.ss_total > 0 ? 1.0 - fit.mse / (fit.ss_total / (static_cast<double>(n) - 1.0)) : kNaN;
+  fit.adj_r2 =
+      fit.df_residual > 0 && fit.ss_total > 0 ? 1.0 - fit.mse / (fit.ss_total / (static_cast<double>(n) - 1.0)) : kNaN;
   fit.press = 0.0;
   bool press_defined = fit.df_residual > 0;
   for (Eigen::Index i = 0; i < n && press_defined; ++i) {
@@ -302,8 +304,8 @@ FitResult fit_model(const Model& full_model, const Matrix& coded, const Vector& 
 
 Prediction predict(const FitResult& fit, const Vector& coded_point, double confidence) {
   if (coded_point.size() != static_cast<Eigen::Index>(fit.model.factor_names().size())) {
-    throw core::InputError(fmt::format("a point needs {} factor values, not {}", fit.model.factor_names().size(),
-                                       coded_point.size()));
+    throw core::InputError(
+        fmt::format("a point needs {} factor values, not {}", fit.model.factor_names().size(), coded_point.size()));
   }
   const Vector row = fit.model.row(coded_point);
   Prediction out;

@@ -42,11 +42,11 @@ struct NaturalCoefficient {
 
 /// The result of fit_model().
 struct FitResult {
-  Model model;                      ///< the terms estimated (aliased terms removed)
-  std::vector<std::string> aliased; ///< terms dropped: linear combinations of earlier terms
-  std::vector<Factor> factors;      ///< for natural units (may be coded_factor()s)
-  Vector beta;                      ///< coefficients in coded units, in model term order
-  Matrix cov_unscaled;              ///< (X'X)^-1
+  Model model;                       ///< the terms estimated (aliased terms removed)
+  std::vector<std::string> aliased;  ///< terms dropped: linear combinations of earlier terms
+  std::vector<Factor> factors;       ///< for natural units (may be coded_factor()s)
+  Vector beta;                       ///< coefficients in coded units, in model term order
+  Matrix cov_unscaled;               ///< (X'X)^-1
   std::vector<Coefficient> coefficients;
   std::vector<NaturalCoefficient> natural;  ///< empty unless every factor has a range
   /// Model, each term (adjusted, type III SS), Residual, Lack of fit and Pure error (when there are

@@ -12,9 +12,12 @@ namespace bfsi::doe {
 
 std::string to_string(CcdVariant variant) {
   switch (variant) {
-    case CcdVariant::circumscribed: return "circumscribed";
-    case CcdVariant::inscribed: return "inscribed";
-    case CcdVariant::face_centred: return "face";
+    case CcdVariant::circumscribed:
+      return "circumscribed";
+    case CcdVariant::inscribed:
+      return "inscribed";
+    case CcdVariant::face_centred:
+      return "face";
   }
   return "circumscribed";
 }
@@ -22,19 +25,24 @@ std::string to_string(CcdVariant variant) {
 CcdVariant parse_ccd_variant(const std::string& text) {
   if (text == "circumscribed" || text == "ccc") return CcdVariant::circumscribed;
   if (text == "inscribed" || text == "cci") return CcdVariant::inscribed;
-  if (text == "face" || text == "face-centred" || text == "face-centered" || text == "ccf") return CcdVariant::face_centred;
-  throw core::InputError(fmt::format("central composite variant '{}': expected circumscribed, inscribed or face", text));
+  if (text == "face" || text == "face-centred" || text == "face-centered" || text == "ccf")
+    return CcdVariant::face_centred;
+  throw core::InputError(
+      fmt::format("central composite variant '{}': expected circumscribed, inscribed or face", text));
 }
 
 Design central_composite(std::vector<Factor> factors, const CcdOptions& ccd, const DesignOptions& options) {
   const std::size_t k = factors.size();
-  if (k < 2 || k > 10) throw core::InputError(fmt::format("a central composite design takes 2 to 10 factors, not {}", k));
-  if (ccd.alpha < 0 || !std::isfinite(ccd.alpha)) throw core::InputError("central composite: alpha must be > 0 (0: rotatable)");
+  if (k < 2 || k > 10)
+    throw core::InputError(fmt::format("a central composite design takes 2 to 10 factors, not {}", k));
+  if (ccd.alpha < 0 || !std::isfinite(ccd.alpha))
+    throw core::InputError("central composite: alpha must be > 0 (0: rotatable)");
   if (ccd.center_points < 0) throw core::InputError("central composite: center points must be 0 or more");
   // The factorial part, coded +-1, from the factorial generators (no options: replicated as a whole).
   std::vector<Factor> unit;
   for (std::size_t j = 0; j < k; ++j) unit.push_back(coded_factor(factors[j].name));
-  const Design cube = ccd.fraction == 0 ? full_factorial(unit) : fractional_factorial(unit, default_generators(k, ccd.fraction));
+  const Design cube =
+      ccd.fraction == 0 ? full_factorial(unit) : fractional_factorial(unit, default_generators(k, ccd.fraction));
   const auto n_factorial = static_cast<Eigen::Index>(cube.n_runs());
   double alpha = ccd.alpha > 0 ? ccd.alpha : std::pow(static_cast<double>(n_factorial), 0.25);
   if (ccd.variant == CcdVariant::face_centred) alpha = 1.0;
@@ -53,7 +61,8 @@ Design central_composite(std::vector<Factor> factors, const CcdOptions& ccd, con
     types.push_back("axial");
   }
   for (int c = 0; c < ccd.center_points; ++c) types.push_back("center");
-  Design design = finish_design(fmt::format("ccd-{}", to_string(ccd.variant)), std::move(factors), coded, types, options);
+  Design design =
+      finish_design(fmt::format("ccd-{}", to_string(ccd.variant)), std::move(factors), coded, types, options);
   design.notes.push_back(fmt::format("alpha = {:.6g} ({}); factorial part {}", alpha,
                                      ccd.alpha > 0 || ccd.variant == CcdVariant::face_centred ? "given" : "rotatable",
                                      cube.type));

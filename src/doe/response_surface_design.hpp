@@ -17,9 +17,9 @@ CcdVariant parse_ccd_variant(const std::string& text);
 
 struct CcdOptions {
   CcdVariant variant = CcdVariant::circumscribed;
-  double alpha = 0.0;       ///< axial distance in coded units; 0: rotatable, (n_factorial)^(1/4)
-  int center_points = 0;    ///< centre runs (DesignOptions::center_points adds more)
-  std::size_t fraction = 0; ///< p of a 2^(k-p) factorial part with default generators (0: full)
+  double alpha = 0.0;        ///< axial distance in coded units; 0: rotatable, (n_factorial)^(1/4)
+  int center_points = 0;     ///< centre runs (DesignOptions::center_points adds more)
+  std::size_t fraction = 0;  ///< p of a 2^(k-p) factorial part with default generators (0: full)
 };
 
 /// Central composite design: a 2^k (or 2^(k-p)) factorial, 2k axial points at +-alpha and centre

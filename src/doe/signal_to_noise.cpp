@@ -16,11 +16,16 @@ namespace bfsi::doe {
 
 std::string to_string(SnKind kind) {
   switch (kind) {
-    case SnKind::smaller: return "smaller";
-    case SnKind::larger: return "larger";
-    case SnKind::nominal: return "nominal";
-    case SnKind::nominal_variance: return "nominal-variance";
-    case SnKind::nominal_target: return "nominal-target";
+    case SnKind::smaller:
+      return "smaller";
+    case SnKind::larger:
+      return "larger";
+    case SnKind::nominal:
+      return "nominal";
+    case SnKind::nominal_variance:
+      return "nominal-variance";
+    case SnKind::nominal_target:
+      return "nominal-target";
   }
   return "smaller";
 }
@@ -31,8 +36,10 @@ SnKind parse_sn_kind(std::string_view text) {
   if (text == "nominal" || text == "nominal-the-best") return SnKind::nominal;
   if (text == "nominal-variance") return SnKind::nominal_variance;
   if (text == "nominal-target") return SnKind::nominal_target;
-  throw core::InputError(fmt::format("S/N kind '{}': expected smaller, larger, nominal, nominal-variance or "
-                                     "nominal-target", text));
+  throw core::InputError(
+      fmt::format("S/N kind '{}': expected smaller, larger, nominal, nominal-variance or "
+                  "nominal-target",
+                  text));
 }
 
 double sn_ratio(SnKind kind, std::span<const double> y, double target) {
@@ -58,8 +65,9 @@ double sn_ratio(SnKind kind, std::span<const double> y, double target) {
     case SnKind::nominal:
     case SnKind::nominal_variance: {
       if (y.size() < 2) {
-        throw core::InputError(fmt::format("nominal-the-best S/N needs at least 2 repeats per run (a variance); "
-                                           "give several response columns or repeated rows"));
+        throw core::InputError(
+            fmt::format("nominal-the-best S/N needs at least 2 repeats per run (a variance); "
+                        "give several response columns or repeated rows"));
       }
       for (double v : y) sum += (v - mean) * (v - mean);
       const double variance = sum / (n - 1.0);
@@ -94,7 +102,8 @@ TaguchiResult taguchi_analysis(const Matrix& settings, const std::vector<std::ve
     const auto& y = runs[order[r]];
     out.sn.push_back(sn_ratio(kind, y, target));
     out.run_mean.push_back(std::accumulate(y.begin(), y.end(), 0.0) / static_cast<double>(y.size()));
-    for (std::size_t j = 0; j < k; ++j) out.settings(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(j)) = order[r][j];
+    for (std::size_t j = 0; j < k; ++j)
+      out.settings(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(j)) = order[r][j];
   }
   const auto n_runs = static_cast<double>(out.sn.size());
   out.grand_sn = std::accumulate(out.sn.begin(), out.sn.end(), 0.0) / n_runs;
@@ -114,8 +123,10 @@ TaguchiResult taguchi_analysis(const Matrix& settings, const std::vector<std::ve
     }
     double ss = 0.0;
     for (const auto& [level, values] : by_level) {
-      const double m_sn = std::accumulate(values.first.begin(), values.first.end(), 0.0) / static_cast<double>(values.first.size());
-      const double m_y = std::accumulate(values.second.begin(), values.second.end(), 0.0) / static_cast<double>(values.second.size());
+      const double m_sn =
+          std::accumulate(values.first.begin(), values.first.end(), 0.0) / static_cast<double>(values.first.size());
+      const double m_y =
+          std::accumulate(values.second.begin(), values.second.end(), 0.0) / static_cast<double>(values.second.size());
       table.levels.push_back(level);
       table.mean_sn.push_back(m_sn);
       table.mean_response.push_back(m_y);
@@ -139,7 +150,8 @@ TaguchiResult taguchi_analysis(const Matrix& settings, const std::vector<std::ve
   auto rank = [&](auto member, auto rank_member) {
     std::vector<std::size_t> idx(out.tables.size());
     std::iota(idx.begin(), idx.end(), 0);
-    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return out.tables[a].*member > out.tables[b].*member; });
+    std::stable_sort(idx.begin(), idx.end(),
+                     [&](std::size_t a, std::size_t b) { return out.tables[a].*member > out.tables[b].*member; });
     for (std::size_t r = 0; r < idx.size(); ++r) out.tables[idx[r]].*rank_member = static_cast<int>(r + 1);
   };
   rank(&LevelTable::delta_sn, &LevelTable::rank_sn);

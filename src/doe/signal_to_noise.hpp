@@ -33,11 +33,11 @@ double sn_ratio(SnKind kind, std::span<const double> y, double target = 0.0);
 /// Mean S/N and mean response at each level of one factor, Taguchi's response table.
 struct LevelTable {
   std::string factor;
-  std::vector<double> levels;         ///< natural values
+  std::vector<double> levels;  ///< natural values
   std::vector<double> mean_sn, mean_response;
   double delta_sn = 0, delta_mean = 0;  ///< max - min over the levels
-  int rank_sn = 0, rank_mean = 0;     ///< 1 for the largest delta
-  std::size_t best_level = 0;         ///< index of the largest mean S/N
+  int rank_sn = 0, rank_mean = 0;       ///< 1 for the largest delta
+  std::size_t best_level = 0;           ///< index of the largest mean S/N
 };
 
 /// The result of taguchi_analysis().
@@ -48,11 +48,11 @@ struct TaguchiResult {
   std::vector<double> run_mean;  ///< mean response of each distinct run
   Matrix settings;               ///< natural settings of each distinct run
   std::vector<LevelTable> tables;
-  std::vector<double> optimum;   ///< natural level of each factor that maximises S/N
+  std::vector<double> optimum;  ///< natural level of each factor that maximises S/N
   double grand_sn = 0, grand_mean = 0;
   double predicted_sn = 0, predicted_mean = 0;  ///< additive model at the optimum
-  std::vector<AnovaRow> anova;   ///< each factor, Error (when df remain), Total; on the S/N values
-  std::vector<double> percent;   ///< contribution of each ANOVA row except Total
+  std::vector<AnovaRow> anova;                  ///< each factor, Error (when df remain), Total; on the S/N values
+  std::vector<double> percent;                  ///< contribution of each ANOVA row except Total
 };
 
 /// Taguchi analysis of runs at the natural `settings` (rows; identical rows are repeats of one run)

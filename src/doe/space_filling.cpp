@@ -17,10 +17,11 @@ namespace {
 
 void check(const std::vector<Factor>& factors, std::size_t n_runs, const char* what) {
   if (factors.empty()) throw core::InputError(fmt::format("{} needs at least one factor", what));
-  if (n_runs < 2 || n_runs > 1'000'000) throw core::InputError(fmt::format("{}: runs must be in 2..1000000, not {}", what, n_runs));
+  if (n_runs < 2 || n_runs > 1'000'000)
+    throw core::InputError(fmt::format("{}: runs must be in 2..1000000, not {}", what, n_runs));
   if (factors.size() > 1000 || static_cast<double>(n_runs) * static_cast<double>(factors.size()) > 5e7) {
-    throw core::InputError(fmt::format("{}: {} runs x {} factors is too large (at most 1000 factors and 5e7 values)", what,
-                                       n_runs, factors.size()));
+    throw core::InputError(fmt::format("{}: {} runs x {} factors is too large (at most 1000 factors and 5e7 values)",
+                                       what, n_runs, factors.size()));
   }
 }
 
@@ -40,14 +41,17 @@ Matrix random_hypercube(std::size_t n, std::size_t k, std::mt19937_64& engine) {
   return unit;
 }
 
-std::vector<std::string> sample_types(std::size_t n) { return std::vector<std::string>(n, "sample"); }
+std::vector<std::string> sample_types(std::size_t n) {
+  return std::vector<std::string>(n, "sample");
+}
 
 }  // namespace
 
 double min_distance(const Matrix& points) {
   double best = std::numeric_limits<double>::infinity();
   for (Eigen::Index a = 0; a < points.rows(); ++a) {
-    for (Eigen::Index b = a + 1; b < points.rows(); ++b) best = std::min(best, (points.row(a) - points.row(b)).squaredNorm());
+    for (Eigen::Index b = a + 1; b < points.rows(); ++b)
+      best = std::min(best, (points.row(a) - points.row(b)).squaredNorm());
   }
   return std::sqrt(best);
 }
@@ -87,9 +91,10 @@ Design latin_hypercube(std::vector<Factor> factors, std::size_t n_runs, bool max
     }
   }
   const Matrix coded = (2.0 * unit).array() - 1.0;
-  Design design = finish_design(maximin ? "lhs-maximin" : "lhs", std::move(factors), coded, sample_types(n_runs), options);
-  design.notes.push_back(fmt::format("seed {}; smallest distance between points {:.4g} (coded units)", seed,
-                                     min_distance(coded)));
+  Design design =
+      finish_design(maximin ? "lhs-maximin" : "lhs", std::move(factors), coded, sample_types(n_runs), options);
+  design.notes.push_back(
+      fmt::format("seed {}; smallest distance between points {:.4g} (coded units)", seed, min_distance(coded)));
   return design;
 }
 
@@ -102,7 +107,8 @@ Design sobol_points(std::vector<Factor> factors, std::size_t n_runs, std::size_t
   const double scale = 1.0 / (static_cast<double>(boost::random::sobol::max()) + 1.0);
   for (std::size_t i = 0; i < n_runs; ++i) {
     for (std::size_t j = 0; j < k; ++j) {
-      coded(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = 2.0 * static_cast<double>(engine()) * scale - 1.0;
+      coded(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+          2.0 * static_cast<double>(engine()) * scale - 1.0;
     }
   }
   return finish_design("sobol", std::move(factors), coded, sample_types(n_runs), options);

@@ -13,7 +13,9 @@
 
 namespace bfsi::doe {
 
-double Surrogate::value(const Vector& coded) const { return model.row(coded).dot(beta); }
+double Surrogate::value(const Vector& coded) const {
+  return model.row(coded).dot(beta);
+}
 
 std::size_t Surrogate::factor_index(const std::string& name) const {
   std::vector<std::string> names;
@@ -44,7 +46,10 @@ io::Schema surrogate_schema() {
   schema.section("surrogate", "A polynomial in the coded factors: its terms and coefficients.");
   schema.add_string("surrogate.response", "y").doc("Name of the response the polynomial gives");
   schema.add_string("surrogate.source", "").doc("Where the coefficients come from (for reports)");
-  schema.add_strings("surrogate.terms", {}).required().min_size(1).doc("Model terms: \"1\", \"L\", \"L:W\", \"L^2\", ...");
+  schema.add_strings("surrogate.terms", {})
+      .required()
+      .min_size(1)
+      .doc("Model terms: \"1\", \"L\", \"L:W\", \"L^2\", ...");
   schema.add_reals("surrogate.coefficients", {}).required().min_size(1).doc("Coefficient of each term, coded units");
   return schema;
 }
@@ -56,14 +61,15 @@ Surrogate load_surrogate(const std::filesystem::path& file) {
   s.response = loaded.string("surrogate.response");
   std::vector<std::string> names;
   for (auto& f : s.factors) {
-    if (!f.has_range()) throw core::InputError(fmt::format("{}: factor '{}' needs low and high", file.string(), f.name));
+    if (!f.has_range())
+      throw core::InputError(fmt::format("{}: factor '{}' needs low and high", file.string(), f.name));
     names.push_back(f.name);
   }
   const auto& terms = loaded.strings("surrogate.terms");
   const auto& coefficients = loaded.reals("surrogate.coefficients");
   if (terms.size() != coefficients.size()) {
-    throw core::InputError(loaded.describe("surrogate.coefficients", fmt::format("{} coefficients for {} terms",
-                                                                                 coefficients.size(), terms.size())));
+    throw core::InputError(loaded.describe(
+        "surrogate.coefficients", fmt::format("{} coefficients for {} terms", coefficients.size(), terms.size())));
   }
   std::string spec;
   for (const auto& t : terms) spec += (spec.empty() ? "" : "+") + t;
@@ -83,7 +89,8 @@ Surrogate load_surrogate(const std::filesystem::path& file) {
     }
     ordered.push_back(term);
   }
-  s.model = Model(ordered, names, loaded.string("surrogate.source").empty() ? file.string() : loaded.string("surrogate.source"));
+  s.model = Model(ordered, names,
+                  loaded.string("surrogate.source").empty() ? file.string() : loaded.string("surrogate.source"));
   s.beta.resize(static_cast<Eigen::Index>(coefficients.size()));
   for (std::size_t i = 0; i < coefficients.size(); ++i) s.beta(static_cast<Eigen::Index>(i)) = coefficients[i];
   return s;
@@ -95,7 +102,8 @@ Vector parse_point(const std::string& spec, const std::vector<Factor>& factors, 
   for (const auto& raw : core::split(spec, ',')) {
     const std::string part = core::trim(raw);
     const auto equals = part.find('=');
-    if (equals == std::string::npos) throw core::InputError(fmt::format("point '{}': expected NAME=VALUE pairs separated by commas", spec));
+    if (equals == std::string::npos)
+      throw core::InputError(fmt::format("point '{}': expected NAME=VALUE pairs separated by commas", spec));
     const std::string name = core::trim(part.substr(0, equals)), text = core::trim(part.substr(equals + 1));
     std::size_t index = factors.size();
     std::vector<std::string> names;
@@ -105,7 +113,8 @@ Vector parse_point(const std::string& spec, const std::vector<Factor>& factors, 
     }
     if (index == factors.size()) {
       const auto guess = core::closest_match(name, names);
-      throw core::InputError(fmt::format("point '{}': '{}' is not a factor (factors: {}){}", spec, name, fmt::join(names, ", "),
+      throw core::InputError(fmt::format("point '{}': '{}' is not a factor (factors: {}){}", spec, name,
+                                         fmt::join(names, ", "),
                                          guess ? fmt::format("; did you mean '{}'?", *guess) : std::string()));
     }
     double value = 0;

@@ -8,13 +8,13 @@ namespace bfsi::doe {
 
 /// Columns of text, right-aligned except the first; rendered with a rule under the header.
 class TextTable {
-public:
+ public:
   explicit TextTable(std::vector<std::string> header);
   TextTable& row(std::vector<std::string> cells);
   std::size_t n_rows() const { return rows_.size(); }
   std::string str() const;
 
-private:
+ private:
   std::vector<std::string> header_;
   std::vector<std::vector<std::string>> rows_;
 };

@@ -1,4 +1,5 @@
-// DOE charts: Pareto of effects with its significance line, half-normal, main effects, interactions, residuals, contributions.
+// DOE charts: Pareto of effects with its significance line, half-normal, main effects, interactions, residuals,
+// contributions.
 #include "report/doe_charts.hpp"
 
 #include <boost/math/distributions/normal.hpp>
@@ -27,7 +28,8 @@ std::vector<Bar> standardized_effects(const doe::Analysis& a) {
       if (c.term != "1") bars.push_back({c.term, std::abs(c.t)});
     }
   }
-  bars.erase(std::remove_if(bars.begin(), bars.end(), [](const Bar& b) { return !std::isfinite(b.value); }), bars.end());
+  bars.erase(std::remove_if(bars.begin(), bars.end(), [](const Bar& b) { return !std::isfinite(b.value); }),
+             bars.end());
   std::stable_sort(bars.begin(), bars.end(), [](const Bar& x, const Bar& y) { return x.value > y.value; });
   return bars;
 }
@@ -152,7 +154,8 @@ Figure interaction_plot(const doe::InteractionMeans& im, const std::string& resp
       x.push_back(im.levels_a[static_cast<std::size_t>(r)]);
       y.push_back(im.means(r, b));
     }
-    fig.add({fmt::format("{} = {:.4g}", im.factor_b, im.levels_b[static_cast<std::size_t>(b)]), x, y, SeriesStyle::line_points});
+    fig.add({fmt::format("{} = {:.4g}", im.factor_b, im.levels_b[static_cast<std::size_t>(b)]), x, y,
+             SeriesStyle::line_points});
   }
   leave_room_for_legend(fig);
   fig.title(fmt::format("Interaction {} x {}: mean of {}", im.factor_a, im.factor_b, response))
@@ -168,7 +171,8 @@ Figure residual_normal_plot(const doe::Analysis& a) {
   const boost::math::normal normal;
   std::vector<double> z;
   const auto n = static_cast<double>(r.size());
-  for (std::size_t i = 0; i < r.size(); ++i) z.push_back(boost::math::quantile(normal, (static_cast<double>(i) + 1 - 0.375) / (n + 0.25)));
+  for (std::size_t i = 0; i < r.size(); ++i)
+    z.push_back(boost::math::quantile(normal, (static_cast<double>(i) + 1 - 0.375) / (n + 0.25)));
   fig.add_points("residuals", r, z);
   if (std::isfinite(a.fit.s) && a.fit.s > 0 && !z.empty()) {
     fig.add({"normal, sd = s", {z.front() * a.fit.s, z.back() * a.fit.s}, {z.front(), z.back()}, SeriesStyle::dashed});
@@ -187,7 +191,9 @@ Figure residual_fitted_plot(const doe::Analysis& a) {
   fig.add_points("residuals", x, y);
   fig.add_hline(0.0);
   leave_room_for_legend(fig);
-  fig.title(fmt::format("Residuals versus fitted values: {}", a.options.response)).xlabel("fitted value").ylabel("residual");
+  fig.title(fmt::format("Residuals versus fitted values: {}", a.options.response))
+      .xlabel("fitted value")
+      .ylabel("residual");
   return fig;
 }
 
@@ -196,7 +202,8 @@ BarChart contribution_chart(const doe::Analysis& a) {
   std::vector<doe::Contribution> items = a.contributions;
   std::stable_sort(items.begin(), items.end(), [](const auto& x, const auto& y) { return x.percent > y.percent; });
   for (const auto& c : items) chart.add_bar(c.source, c.percent);
-  chart.title(fmt::format("Percent contribution to the total sum of squares: {}", a.options.response)).xlabel("contribution (%)");
+  chart.title(fmt::format("Percent contribution to the total sum of squares: {}", a.options.response))
+      .xlabel("contribution (%)");
   chart.size(900, std::max(400, 120 + 36 * static_cast<int>(items.size())));
   return chart;
 }
@@ -227,7 +234,8 @@ std::vector<std::filesystem::path> write_doe_charts(const doe::Analysis& a, cons
   if (!standardized_effects(a).empty()) save(pareto_chart(a), "pareto");
   if (a.effects.size() >= 2) save(half_normal_plot(a), "half_normal");
   if (!a.main_effects.empty()) save(main_effects_plot(a), "main_effects");
-  for (const auto& im : a.interactions) save(interaction_plot(im, a.options.response), "interaction_" + safe(im.factor_a) + "_" + safe(im.factor_b));
+  for (const auto& im : a.interactions)
+    save(interaction_plot(im, a.options.response), "interaction_" + safe(im.factor_a) + "_" + safe(im.factor_b));
   if (a.fit.df_residual > 0) {
     save(residual_normal_plot(a), "residuals_normal");
     save(residual_fitted_plot(a), "residuals_fitted");

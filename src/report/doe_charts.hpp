@@ -1,4 +1,5 @@
-// DOE charts: Pareto of effects with its significance line, half-normal, main effects, interactions, residuals, contributions.
+// DOE charts: Pareto of effects with its significance line, half-normal, main effects, interactions, residuals,
+// contributions.
 #pragma once
 
 #include <filesystem>

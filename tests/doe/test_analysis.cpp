@@ -35,7 +35,9 @@ double effect_of(const std::vector<Effect>& effects, const std::string& term) {
 
 // Montgomery, Design and Analysis of Experiments (8th ed.), Example 6.2: filtration rate of a 2^4
 // unreplicated factorial (A temperature, B pressure, C formaldehyde, D stirring rate), standard order.
-Vector filtration() { return vec({45, 71, 48, 65, 68, 60, 80, 65, 43, 100, 45, 104, 75, 86, 70, 96}); }
+Vector filtration() {
+  return vec({45, 71, 48, 65, 68, 60, 80, 65, 43, 100, 45, 104, 75, 86, 70, 96});
+}
 
 TEST(TextbookFiltration, EffectsOfTheFullModelAndLenth) {
   const Design design = full_factorial(letters(4));
@@ -44,9 +46,9 @@ TEST(TextbookFiltration, EffectsOfTheFullModelAndLenth) {
   const auto effects = two_level_effects(fit, 0.05, lenth_result);
   // Published effect estimates (Montgomery, Table 6.11).
   const std::map<std::string, double> published{
-      {"A", 21.625}, {"B", 3.125},   {"C", 9.875},    {"D", 14.625},  {"A:B", 0.125},   {"A:C", -18.125},
-      {"A:D", 16.625}, {"B:C", 2.375}, {"B:D", -0.375}, {"C:D", -1.125}, {"A:B:C", 1.875}, {"A:B:D", 4.125},
-      {"A:C:D", -1.625}, {"B:C:D", -2.625}, {"A:B:C:D", 1.375}};
+      {"A", 21.625},    {"B", 3.125},     {"C", 9.875},      {"D", 14.625},     {"A:B", 0.125},
+      {"A:C", -18.125}, {"A:D", 16.625},  {"B:C", 2.375},    {"B:D", -0.375},   {"C:D", -1.125},
+      {"A:B:C", 1.875}, {"A:B:D", 4.125}, {"A:C:D", -1.625}, {"B:C:D", -2.625}, {"A:B:C:D", 1.375}};
   ASSERT_EQ(effects.size(), 15u);
   for (const auto& [term, value] : published) EXPECT_NEAR(effect_of(effects, term), value, 1e-10) << term;
   // Percent contributions (Table 6.11): A 32.6397, AD 19.2912; AC is SS 1314.0625 of 5730.9375.
@@ -76,7 +78,8 @@ TEST(TextbookFiltration, EffectsOfTheFullModelAndLenth) {
 
 TEST(TextbookFiltration, ReducedModelAnova) {
   const Design design = full_factorial(letters(4));
-  const FitResult fit = fit_model(Model::parse("A + C + D + A:C + A:D", {"A", "B", "C", "D"}), design.coded, filtration());
+  const FitResult fit =
+      fit_model(Model::parse("A + C + D + A:C + A:D", {"A", "B", "C", "D"}), design.coded, filtration());
   // Montgomery, Table 6.13: SS and F of the reduced model, error 10 df.
   EXPECT_NEAR(fit.anova_row("A")->ss, 1870.5625, 1e-9);
   EXPECT_NEAR(fit.anova_row("C")->ss, 390.0625, 1e-9);
@@ -101,12 +104,13 @@ TEST(TextbookFiltration, ReducedModelAnova) {
 TEST(TextbookFiltration, HierarchicalBackwardEliminationFindsTheTextbookModel) {
   const Design design = full_factorial(letters(4));
   std::vector<std::string> removed;
-  const FitResult fit = backward_elimination(Model::parse("2fi", {"A", "B", "C", "D"}), design.coded, filtration(), {}, 0.10,
-                                             true, removed);
+  const FitResult fit = backward_elimination(Model::parse("2fi", {"A", "B", "C", "D"}), design.coded, filtration(), {},
+                                             0.10, true, removed);
   EXPECT_EQ(fit.model.term_names(), (std::vector<std::string>{"1", "A", "C", "D", "A:C", "A:D"}));
   EXPECT_EQ(removed.size(), 5u);
   EXPECT_EQ(removed.back(), "B") << "B leaves only after every interaction holding it";
-  EXPECT_THROW(backward_elimination(Model::parse("full", {"A", "B", "C", "D"}), design.coded, filtration(), {}, 0.1, true, removed),
+  EXPECT_THROW(backward_elimination(Model::parse("full", {"A", "B", "C", "D"}), design.coded, filtration(), {}, 0.1,
+                                    true, removed),
                core::InputError);
 }
 
@@ -189,7 +193,8 @@ TEST(Regression, ExactRecoveryOfKnownCoefficientsInCodedAndNaturalUnits) {
   const FitResult fit = fit_model(Model::parse("quadratic", {"A", "B"}), design.coded, y, design.factors);
   const std::vector<double> expected{3, 2, -1, 0.5, 0.25, -0.75};
   ASSERT_EQ(fit.model.term_names(), (std::vector<std::string>{"1", "A", "B", "A:B", "A^2", "B^2"}));
-  for (std::size_t t = 0; t < expected.size(); ++t) EXPECT_NEAR(fit.beta(static_cast<Eigen::Index>(t)), expected[t], 1e-12);
+  for (std::size_t t = 0; t < expected.size(); ++t)
+    EXPECT_NEAR(fit.beta(static_cast<Eigen::Index>(t)), expected[t], 1e-12);
   EXPECT_NEAR(fit.r2, 1.0, 1e-12);
   EXPECT_NEAR(fit.anova_row("Model")->ss + fit.anova_row("Residual")->ss, fit.ss_total, 1e-9);
   // The natural-unit polynomial gives the same values as the coded one.
@@ -198,10 +203,14 @@ TEST(Regression, ExactRecoveryOfKnownCoefficientsInCodedAndNaturalUnits) {
     double value = 0;
     for (const auto& c : fit.natural) {
       double term = 1;
-      if (c.term.find("A^2") != std::string::npos) term *= a * a;
-      else if (c.term.find('A') != std::string::npos) term *= a;
-      if (c.term.find("B^2") != std::string::npos) term *= b * b;
-      else if (c.term.find('B') != std::string::npos) term *= b;
+      if (c.term.find("A^2") != std::string::npos)
+        term *= a * a;
+      else if (c.term.find('A') != std::string::npos)
+        term *= a;
+      if (c.term.find("B^2") != std::string::npos)
+        term *= b * b;
+      else if (c.term.find('B') != std::string::npos)
+        term *= b;
       value += c.estimate * term;
     }
     EXPECT_NEAR(value, y(i), 1e-9);
@@ -242,15 +251,16 @@ TEST(Models, ParseNamesLettersStarAndErrors) {
   EXPECT_EQ(Model::parse("L*W + CG", names).term_names(), (std::vector<std::string>{"1", "L", "W", "CG", "L:W"}));
   EXPECT_EQ(Model::parse("A + C:B + A^2", names).term_names(), (std::vector<std::string>{"1", "L", "W:CG", "L^2"}));
   EXPECT_EQ(Model::parse("2fi", std::vector<std::string>(30, "x")).n_terms(), 1u + 30u + 435u);
-  for (const char* bad : {"", "L++W", "Q", "L^4", "cubicc"}) EXPECT_THROW(Model::parse(bad, names), core::InputError) << bad;
+  for (const char* bad : {"", "L++W", "Q", "L^4", "cubicc"})
+    EXPECT_THROW(Model::parse(bad, names), core::InputError) << bad;
   EXPECT_TRUE(Model::parse("W:CG", names).hierarchical().find("W") < 4);
 }
 
 TEST(SignalToNoise, EquationsTwentyOneToTwentyThree) {
   const std::vector<double> y{1, 2, 3};
-  EXPECT_NEAR(sn_ratio(SnKind::smaller, y), -10 * std::log10(14.0 / 3.0), 1e-12);                        // Eq. 21
-  EXPECT_NEAR(sn_ratio(SnKind::larger, y), -10 * std::log10((1 + 0.25 + 1.0 / 9.0) / 3.0), 1e-12);       // Eq. 23
-  EXPECT_NEAR(sn_ratio(SnKind::nominal_target, y, 2.0), -10 * std::log10(2.0 / 3.0), 1e-12);              // Eq. 22
+  EXPECT_NEAR(sn_ratio(SnKind::smaller, y), -10 * std::log10(14.0 / 3.0), 1e-12);                   // Eq. 21
+  EXPECT_NEAR(sn_ratio(SnKind::larger, y), -10 * std::log10((1 + 0.25 + 1.0 / 9.0) / 3.0), 1e-12);  // Eq. 23
+  EXPECT_NEAR(sn_ratio(SnKind::nominal_target, y, 2.0), -10 * std::log10(2.0 / 3.0), 1e-12);        // Eq. 22
   EXPECT_NEAR(sn_ratio(SnKind::nominal, y), 10 * std::log10(4.0), 1e-12);  // ybar^2 / s^2 = 4 / 1
   EXPECT_NEAR(sn_ratio(SnKind::nominal_variance, y), 0.0, 1e-12);
   EXPECT_THROW(sn_ratio(SnKind::nominal, std::vector<double>{1.0}), core::InputError);
@@ -271,7 +281,8 @@ TEST(SignalToNoise, TaguchiResponseTableOptimumAndAnova) {
     sn += a[rows[r][0] - '1'] + b[rows[r][1] - '1'] + c[rows[r][2] - '1'] + d[rows[r][3] - '1'];
     responses.push_back({std::pow(10.0, -sn / 20.0)});  // smaller-the-better with one repeat: S/N = -20 log10 y
   }
-  const std::vector<Factor> factors{parse_factor("A=1,2,3"), parse_factor("B=1,2,3"), parse_factor("C=1,2,3"), parse_factor("D=1,2,3")};
+  const std::vector<Factor> factors{parse_factor("A=1,2,3"), parse_factor("B=1,2,3"), parse_factor("C=1,2,3"),
+                                    parse_factor("D=1,2,3")};
   const TaguchiResult t = taguchi_analysis(settings, responses, factors, SnKind::smaller);
   ASSERT_EQ(t.tables.size(), 4u);
   EXPECT_NEAR(t.tables[0].mean_sn[1] - t.tables[0].mean_sn[0], 2.0, 1e-9);
@@ -294,7 +305,8 @@ TEST(Analysis, RoundTripFromADesignTableWithAFailedRun) {
   for (std::size_t i = 0; i < table.n_rows(); ++i) {
     std::vector<std::string> row;
     for (std::size_t c = 0; c < table.n_columns(); ++c) row.push_back(table.cell(i, c));
-    const double l = design.natural(static_cast<Eigen::Index>(i), 0), w = design.natural(static_cast<Eigen::Index>(i), 1);
+    const double l = design.natural(static_cast<Eigen::Index>(i), 0),
+                 w = design.natural(static_cast<Eigen::Index>(i), 1);
     row.push_back(i == 1 ? "" : core::format_number(1 + 10 * l - 100 * w + 1000 * l * w));
     rows.push_back(row);
   }

@@ -51,10 +51,9 @@ void expect_orthogonal_array(const OrthogonalArray& array) {
 }
 
 TEST(OrthogonalArrays, EveryTaguchiArrayIsBalancedAndPairwiseOrthogonal) {
-  const std::map<std::string, std::pair<int, int>> sizes{{"L4", {4, 3}},   {"L8", {8, 7}},     {"L9", {9, 4}},
-                                                         {"L12", {12, 11}}, {"L16", {16, 15}}, {"L16(4^5)", {16, 5}},
-                                                         {"L18", {18, 8}},  {"L25", {25, 6}},  {"L27", {27, 13}},
-                                                         {"L32", {32, 31}}};
+  const std::map<std::string, std::pair<int, int>> sizes{
+      {"L4", {4, 3}},        {"L8", {8, 7}},   {"L9", {9, 4}},   {"L12", {12, 11}}, {"L16", {16, 15}},
+      {"L16(4^5)", {16, 5}}, {"L18", {18, 8}}, {"L25", {25, 6}}, {"L27", {27, 13}}, {"L32", {32, 31}}};
   for (const auto& name : taguchi_array_names()) {
     SCOPED_TRACE(name);
     const auto array = taguchi_array(name);
@@ -80,7 +79,8 @@ TEST(OrthogonalArrays, L8MatchesTaguchisTableAndTriangularTable) {
   const char* rows[8] = {"1111111", "1112222", "1221122", "1222211", "2121212", "2122121", "2211221", "2212112"};
   const auto array = taguchi_array("L8");
   for (int r = 0; r < 8; ++r) {
-    for (int c = 0; c < 7; ++c) EXPECT_EQ(array.levels(r, c) + 1, rows[r][c] - '0') << "row " << r + 1 << " col " << c + 1;
+    for (int c = 0; c < 7; ++c)
+      EXPECT_EQ(array.levels(r, c) + 1, rows[r][c] - '0') << "row " << r + 1 << " col " << c + 1;
   }
   EXPECT_EQ(array.interaction_column(1, 2), 3);
   EXPECT_EQ(array.interaction_column(1, 4), 5);
@@ -115,8 +115,9 @@ TEST(TaguchiDesign, AssignsFactorsToColumnsAndChecksLevels) {
   EXPECT_THROW(taguchi({parse_factor("A=0:1")}, "L9"), core::InputError);  // two levels on a three-level column
   EXPECT_THROW(taguchi(factors, "L9", {1, 1, 2}), core::InputError);
   const Design l8 = taguchi(unit_factors(3), "L8", {1, 2, 3});
-  const bool warns = std::any_of(l8.notes.begin(), l8.notes.end(),
-                                 [](const std::string& n) { return n.find("confounded with factor C") != std::string::npos; });
+  const bool warns = std::any_of(l8.notes.begin(), l8.notes.end(), [](const std::string& n) {
+    return n.find("confounded with factor C") != std::string::npos;
+  });
   EXPECT_TRUE(warns) << "C on column 3 = A x B must be reported";
 }
 
@@ -202,10 +203,10 @@ TEST(FractionalFactorial, ResolutionAliasesAndBalance) {
 TEST(FractionalFactorial, DefaultGeneratorsReachTheBestResolution) {
   // Largest resolution of 2^(k-p) (Montgomery, Table 8.14; Box, Hunter & Hunter, Table 6.22).
   const std::map<std::pair<std::size_t, std::size_t>, int> best{
-      {{3, 1}, 3}, {{4, 1}, 4}, {{5, 1}, 5}, {{5, 2}, 3}, {{6, 1}, 6}, {{6, 2}, 4}, {{6, 3}, 3},
-      {{7, 1}, 7}, {{7, 2}, 4}, {{7, 3}, 4}, {{7, 4}, 3}, {{8, 2}, 5}, {{8, 3}, 4}, {{8, 4}, 4},
-      {{9, 2}, 6}, {{9, 3}, 4}, {{9, 4}, 4}, {{9, 5}, 3}, {{10, 2}, 6}, {{10, 3}, 5}, {{10, 4}, 4},
-      {{10, 5}, 4}, {{10, 6}, 3}, {{11, 2}, 7}, {{11, 3}, 6}, {{11, 4}, 5}, {{11, 5}, 4}, {{11, 6}, 4}, {{11, 7}, 3}};
+      {{3, 1}, 3},  {{4, 1}, 4},  {{5, 1}, 5},  {{5, 2}, 3},  {{6, 1}, 6},  {{6, 2}, 4},  {{6, 3}, 3},  {{7, 1}, 7},
+      {{7, 2}, 4},  {{7, 3}, 4},  {{7, 4}, 3},  {{8, 2}, 5},  {{8, 3}, 4},  {{8, 4}, 4},  {{9, 2}, 6},  {{9, 3}, 4},
+      {{9, 4}, 4},  {{9, 5}, 3},  {{10, 2}, 6}, {{10, 3}, 5}, {{10, 4}, 4}, {{10, 5}, 4}, {{10, 6}, 3}, {{11, 2}, 7},
+      {{11, 3}, 6}, {{11, 4}, 5}, {{11, 5}, 4}, {{11, 6}, 4}, {{11, 7}, 3}};
   for (const auto& [kp, resolution] : best) {
     SCOPED_TRACE(::testing::Message() << "2^(" << kp.first << "-" << kp.second << ")");
     const auto generators = default_generators(kp.first, kp.second);
@@ -213,8 +214,11 @@ TEST(FractionalFactorial, DefaultGeneratorsReachTheBestResolution) {
     EXPECT_EQ(analyse_fraction(kp.first, generators).resolution, resolution);
     const Design d = fractional_factorial(unit_factors(kp.first), generators);
     EXPECT_EQ(d.n_runs(), std::size_t{1} << (kp.first - kp.second));
-    EXPECT_NEAR((d.coded.transpose() * d.coded - static_cast<double>(d.n_runs()) * Matrix::Identity(d.coded.cols(), d.coded.cols()))
-                    .cwiseAbs().maxCoeff(), 0.0, 1e-12);
+    EXPECT_NEAR((d.coded.transpose() * d.coded -
+                 static_cast<double>(d.n_runs()) * Matrix::Identity(d.coded.cols(), d.coded.cols()))
+                    .cwiseAbs()
+                    .maxCoeff(),
+                0.0, 1e-12);
   }
 }
 
@@ -346,7 +350,8 @@ TEST(Factors, ParseSpecsAndCoding) {
   EXPECT_EQ(t.low, 1.0);
   EXPECT_EQ(t.high, 3.0);
   EXPECT_FALSE(parse_factor("X").has_range());
-  for (const char* bad : {"L=1:1", "L=a:2", "L=1:2:cubic", "D=-1:10:log", "=1:2", "L=1", "L[m=1:2", "A B=1:2", "T=1,1"}) {
+  for (const char* bad :
+       {"L=1:1", "L=a:2", "L=1:2:cubic", "D=-1:10:log", "=1:2", "L=1", "L[m=1:2", "A B=1:2", "T=1,1"}) {
     EXPECT_THROW(parse_factor(bad), core::InputError) << bad;
   }
   EXPECT_THROW(parse_factors({"A=0:1", "A=1:2"}), core::InputError);

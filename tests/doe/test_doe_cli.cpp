@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -26,7 +27,8 @@ std::filesystem::path scratch() {
 }
 
 Result run(const std::string& arguments) {
-  const auto err_file = scratch() / "stderr.txt";
+  // One file per process: ctest runs the tests of this file in parallel.
+  const auto err_file = scratch() / ("stderr" + std::to_string(getpid()) + ".txt");
   const std::string command = std::string(BFSI_EXECUTABLE) + " " + arguments + " 2>" + err_file.string();
   Result result;
   FILE* pipe = popen(command.c_str(), "r");
@@ -83,7 +85,8 @@ TEST(DoeCli, PaperCaseEndToEnd) {
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_NE(a.out.find("Lenth: PSE = 4.4512"), std::string::npos) << a.out;
   const auto doc = bfsi::io::read_json(json);
-  for (const char* key : {"coefficients", "effects", "anova", "r2", "adj_r2", "pred_r2", "contributions", "lenth", "fit_summary"}) {
+  for (const char* key :
+       {"coefficients", "effects", "anova", "r2", "adj_r2", "pred_r2", "contributions", "lenth", "fit_summary"}) {
     EXPECT_TRUE(doc.contains(key)) << key;
   }
   EXPECT_NEAR(doc["lenth"]["pse"].get<double>(), 4.45125, 1e-9);
@@ -91,14 +94,16 @@ TEST(DoeCli, PaperCaseEndToEnd) {
     EXPECT_TRUE(std::filesystem::exists(plots / (std::string(stem) + ".png"))) << stem;
     EXPECT_TRUE(std::filesystem::exists(plots / (std::string(stem) + ".svg"))) << stem;
   }
-  const Result solve = run("-q doe solve --surrogate " + kCase + "eq27.toml --for L --target 0 --at W=0.02,CG=0.14 --extrapolate 3");
+  const Result solve =
+      run("-q doe solve --surrogate " + kCase + "eq27.toml --for L --target 0 --at W=0.02,CG=0.14 --extrapolate 3");
   ASSERT_EQ(solve.code, 0) << solve.err;
   EXPECT_NE(solve.out.find("0.63"), std::string::npos) << solve.out;
-  const Result predict = run("-q doe predict " + kCase + "table5_nominal.csv -r theta_max_deg -m linear --factors-file " + kCase +
-                             "factors.toml --at L=0.4,W=0.022,CG=0.1");
+  const Result predict =
+      run("-q doe predict " + kCase + "table5_nominal.csv -r theta_max_deg -m linear --factors-file " + kCase +
+          "factors.toml --at L=0.4,W=0.022,CG=0.1");
   EXPECT_EQ(predict.code, 0) << predict.err;
-  const Result optimize = run("-q doe optimize " + kCase + "table5.csv -r theta_max_deg -m full --factors-file " + kCase +
-                              "factors.toml --goal min");
+  const Result optimize = run("-q doe optimize " + kCase + "table5.csv -r theta_max_deg -m full --factors-file " +
+                              kCase + "factors.toml --goal min");
   ASSERT_EQ(optimize.code, 0) << optimize.err;
   EXPECT_NE(optimize.out.find("5.92"), std::string::npos) << "the smallest run is the corner optimum\n" << optimize.out;
 }
@@ -111,10 +116,12 @@ TEST(DoeCli, MalformedInputsExitTwoWithOneLine) {
   const std::string header_only = write("header.csv", "A,B,y\n");
   const std::string ragged = write("ragged.csv", "A,B,y\n1,2\n");
   const std::string bad_toml = write("bad.toml", "[[factor]]\nname = \"L\"\nlow = 'x'\n");
-  const std::string bad_surrogate = write("bad_surrogate.toml",
-                                          "[[factor]]\nname=\"L\"\nlow=0\nhigh=1\n[surrogate]\nterms=[\"1\",\"Q\"]\ncoefficients=[1,2]\n");
-  const std::string short_surrogate = write("short_surrogate.toml",
-                                            "[[factor]]\nname=\"L\"\nlow=0\nhigh=1\n[surrogate]\nterms=[\"1\",\"L\"]\ncoefficients=[1]\n");
+  const std::string bad_surrogate =
+      write("bad_surrogate.toml",
+            "[[factor]]\nname=\"L\"\nlow=0\nhigh=1\n[surrogate]\nterms=[\"1\",\"Q\"]\ncoefficients=[1,2]\n");
+  const std::string short_surrogate =
+      write("short_surrogate.toml",
+            "[[factor]]\nname=\"L\"\nlow=0\nhigh=1\n[surrogate]\nterms=[\"1\",\"L\"]\ncoefficients=[1]\n");
   const std::vector<std::string> bad{
       "doe",
       "doe design",

@@ -76,8 +76,8 @@ TEST(Optimize, MinMaxAndTargetWithinBounds) {
 
 TEST(Optimize, StationaryPointOfMontgomeryExample11_2) {
   // The second-order model of Montgomery Example 11.2 has its maximum at x1 = 0.389, x2 = 0.306, y = 80.21.
-  const Surrogate s = polynomial("quadratic", {79.94, 0.995, 0.515, 0.25, -1.376, -1.001},
-                                 {coded_factor("x1"), coded_factor("x2")});
+  const Surrogate s =
+      polynomial("quadratic", {79.94, 0.995, 0.515, 0.25, -1.376, -1.001}, {coded_factor("x1"), coded_factor("x2")});
   Objective obj;
   obj.surrogate = s;
   obj.goal = Goal::maximize;

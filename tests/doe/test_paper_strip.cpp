@@ -21,11 +21,13 @@ Analysis fit_table(const std::string& csv, const std::string& factors_file, bool
   return analyze(io::CsvTable::read(kCase + csv), options);
 }
 
-double coef(const Analysis& a, const std::string& term) { return a.fit.coefficient(term)->estimate; }
+double coef(const Analysis& a, const std::string& term) {
+  return a.fit.coefficient(term)->estimate;
+}
 
 // Table 4 of the paper, "line slopes" (coded coefficients, half the effects).
-const std::vector<std::pair<std::string, double>> kTable4{{"L", -3.24}, {"W", -1.7},  {"CG", 2.8},  {"L:CG", -1.48},
-                                                          {"L:W", 0.48}, {"W:CG", -0.76}, {"L:W:CG", 0.6}};
+const std::vector<std::pair<std::string, double>> kTable4{
+    {"L", -3.24}, {"W", -1.7}, {"CG", 2.8}, {"L:CG", -1.48}, {"L:W", 0.48}, {"W:CG", -0.76}, {"L:W:CG", 0.6}};
 
 TEST(PaperStrip, Table5FitGivesTable4MagnitudesWithTheSignOfEveryLTermReversed) {
   const Analysis a = fit_table("table5.csv", "factors.toml", false);
@@ -96,7 +98,8 @@ TEST(PaperStrip, InverseDesignWithEquation27GivesTheLengthOfTheText) {
   // The model fitted to Table 5 (L coded as the text says) puts the root on the other side: 0.2016 m.
   const Analysis a = fit_table("table5.csv", "factors.toml", false);
   const Surrogate fitted = make_surrogate(a.fit, "theta_max_deg");
-  const auto fitted_roots = solve_for_factor(fitted, 0, 0.0, parse_point("W=0.02,CG=0.14", fitted.factors, false), -3.0, 3.0);
+  const auto fitted_roots =
+      solve_for_factor(fitted, 0, 0.0, parse_point("W=0.02,CG=0.14", fitted.factors, false), -3.0, 3.0);
   ASSERT_EQ(fitted_roots.size(), 1u);
   EXPECT_NEAR(fitted_roots[0].natural, 0.45 - 0.09 * (11.52625 + 2 * 2.79625) / (3.23375 + 2 * 1.48375), 1e-9);
 }
