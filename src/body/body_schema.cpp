@@ -43,6 +43,7 @@ void declare_schema(io::Schema& schema) {
   schema.add_real("vacuum.end_time", 1.0).positive().unit("s").doc("Simulated time");
   schema.add_real("vacuum.time_step", 1e-4).positive().unit("s").doc("Time step");
   schema.add_integer("vacuum.output_every", 1).range(1, 1000000).doc("Write every n-th step to history.csv");
+  schema.add_integer("vacuum.strips", 1).range(0, 100).doc("Number of [strip] strips when there is no [[body.clamp]]");
 }
 
 RigidBody rigid_body_from_case(const io::Case& config) {

@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/QR>
 
 #include "core/error.hpp"
 
@@ -61,51 +60,56 @@ Vector IqnIls::next(const Vector& input, const Vector& output, int iteration) {
   previous_residual_ = residual;
   previous_output_ = output;
 
-  // Gather the columns newest first (this step, then the reused steps) and filter them: QR by
-  // modified Gram-Schmidt (twice), dropping a column whose part orthogonal to the newer columns is
-  // below `filter` times its norm; dropped columns are deleted for good.
+  // Gather the columns newest first (this step, then the reused steps) and factor V = Q R by
+  // modified Gram-Schmidt with one reorthogonalisation, dropping (for good) a column whose part
+  // orthogonal to the newer columns is below `filter` times its norm (the QR2 filter of
+  // Haelterman et al. 2016). Then c = R^-1 Q^T (-r).
   std::vector<Vector> basis;
-  std::vector<const Vector*> kept_v;
+  std::vector<Vector> r_columns;  // column j of R: the coefficients of v_j on q_0 .. q_j
   std::vector<const Vector*> kept_w;
   const auto consider = [&](Columns& columns) {
     for (std::size_t i = 0; i < columns.residual_differences.size();) {
       const Vector& v = columns.residual_differences[i];
       const bool room = static_cast<int>(basis.size()) < std::min<int>(settings_.max_columns, static_cast<int>(v.size()));
       Vector w = v;
+      Vector coefficients = Vector::Zero(static_cast<Eigen::Index>(basis.size()) + 1);
       for (int pass = 0; pass < 2; ++pass) {
-        for (const Vector& q : basis) w -= q.dot(w) * q;
+        for (std::size_t q = 0; q < basis.size(); ++q) {
+          const double projection = basis[q].dot(w);
+          w -= projection * basis[q];
+          coefficients(static_cast<Eigen::Index>(q)) += projection;
+        }
       }
-      if (!room || w.norm() < settings_.filter * v.norm()) {
+      const double orthogonal = w.norm();
+      if (!room || orthogonal < settings_.filter * v.norm()) {
         columns.residual_differences.erase(columns.residual_differences.begin() + static_cast<long>(i));
         columns.output_differences.erase(columns.output_differences.begin() + static_cast<long>(i));
         if (room) ++n_filtered_;
         continue;
       }
-      basis.push_back(w / w.norm());
+      coefficients(static_cast<Eigen::Index>(basis.size())) = orthogonal;
+      basis.push_back(w / orthogonal);
+      r_columns.push_back(std::move(coefficients));
+      kept_w.push_back(&columns.output_differences[i]);
       ++i;
     }
   };
   consider(current_);
   for (auto& step : past_) consider(step);
-  const auto collect = [&](const Columns& columns) {
-    for (std::size_t i = 0; i < columns.residual_differences.size(); ++i) {
-      kept_v.push_back(&columns.residual_differences[i]);
-      kept_w.push_back(&columns.output_differences[i]);
-    }
-  };
-  collect(current_);
-  for (const auto& step : past_) collect(step);
-  if (kept_v.empty()) return input + settings_.relaxation * residual;
+  if (basis.empty()) return input + settings_.relaxation * residual;
 
-  const Eigen::Index n = residual.size();
-  const Eigen::Index m = static_cast<Eigen::Index>(kept_v.size());
-  Matrix v(n, m), w(n, m);
+  const auto m = static_cast<Eigen::Index>(basis.size());
+  Matrix r = Matrix::Zero(m, m);
+  Vector projected(m);
   for (Eigen::Index j = 0; j < m; ++j) {
-    v.col(j) = *kept_v[static_cast<std::size_t>(j)];
-    w.col(j) = *kept_w[static_cast<std::size_t>(j)];
+    const Vector& column = r_columns[static_cast<std::size_t>(j)];
+    r.col(j).head(column.size()) = column;
+    projected(j) = -basis[static_cast<std::size_t>(j)].dot(residual);
   }
-  const Vector coefficients = v.householderQr().solve(-residual);
-  return output + w * coefficients;
+  const Vector coefficients = r.triangularView<Eigen::Upper>().solve(projected);
+  Vector next = output;
+  for (Eigen::Index j = 0; j < m; ++j) next += coefficients(j) * *kept_w[static_cast<std::size_t>(j)];
+  return next;
 }
 
 void IqnIls::end_step() {

@@ -68,7 +68,8 @@ private:
 /// Interface quasi-Newton with an inverse Jacobian from least squares (IQN-ILS, Degroote, Bathe &
 /// Vierendeels 2009): with V the differences of residuals and W those of outputs (newest first),
 ///   c = argmin |V c + r_k|,  x_{k+1} = G(x_k) + W c,
-/// columns of the last `reuse` steps kept, a QR filter against nearly dependent columns, and
+/// solved by a QR factorisation of V (modified Gram-Schmidt, reorthogonalised) that also filters
+/// out nearly dependent columns; columns of the last `reuse` steps are kept, and
 /// constant relaxation while there is no column (the first iteration of a start from scratch).
 class IqnIls : public Acceleration {
 public:

@@ -1,0 +1,92 @@
+// Scenario vacuum: the flying body with its strips and no fluid, started with a pitch rate. The
+// history shows the exchange of momentum between body and strips and the conserved totals.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "body/body_schema.hpp"
+#include "core/log.hpp"
+#include "core/progress.hpp"
+#include "io/files.hpp"
+#include "sim/scenario.hpp"
+#include "structure/strip_case.hpp"
+
+namespace bfsi::sim {
+namespace {
+
+nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
+  auto log = core::logger("vacuum");
+  const auto& clamps = config.tables("body.clamp");
+  const std::size_t n_strips =
+      clamps.empty() ? static_cast<std::size_t>(config.integer("vacuum.strips")) : clamps.size();
+  std::vector<std::unique_ptr<structure::StripModel>> strips;
+  const structure::StripConfig strip_config = structure::strip_config_from_case(config);
+  for (std::size_t j = 0; j < n_strips; ++j) strips.push_back(structure::make_strip_model(strip_config));
+  body::FlyingBody flyer = body::flying_body_from_case(config, std::move(strips));
+  const bool free_flight = flyer.body().motion() == body::BodyMotion::planar;
+
+  const double dt = config.real("vacuum.time_step");
+  const long n_steps = std::lround(config.real("vacuum.end_time") / dt);
+  const long output_every = config.integer("vacuum.output_every");
+  io::CsvWriter history(folder.file("history.csv"),
+                        {"t", "pitch", "rate", "x", "y", "vx", "vy", "linear_momentum_x", "linear_momentum_y",
+                         "angular_momentum", "kinetic_energy", "strain_energy", "energy", "tip_deflection",
+                         "newton_iterations"});
+  const auto write = [&](double t) {
+    const body::BodyState& s = flyer.body().state();
+    const body::SystemInvariants inv = flyer.invariants();
+    const double tip = flyer.n_strips() > 0 ? flyer.strip(0).positions().back().y() : 0.0;
+    history.row({t, s.pitch, s.pitch_rate(), s.position.x(), s.position.y(), s.velocity.x(), s.velocity.y(),
+                 inv.linear_momentum.x(), inv.linear_momentum.y(), inv.angular_momentum, inv.kinetic_energy,
+                 inv.strain_energy, inv.energy(), tip, static_cast<double>(flyer.last_iterations())});
+  };
+  const body::SystemInvariants start = flyer.invariants();
+  write(0.0);
+  double drift_linear = 0.0, drift_angular = 0.0, drift_energy = 0.0, max_tip = 0.0, max_pitch = 0.0;
+  long newton_total = 0;
+  core::Progress progress("vacuum", static_cast<std::size_t>(n_steps));
+  for (long n = 1; n <= n_steps; ++n) {
+    flyer.solve(dt, body::FlyingBodyLoads{});
+    flyer.accept();
+    const double t = static_cast<double>(n) * dt;
+    const body::SystemInvariants inv = flyer.invariants();
+    check_finite(flyer.body().state().pitch, "pitch angle", n, t);
+    check_finite(inv.energy(), "energy", n, t);
+    if (free_flight) {
+      drift_linear = std::max(drift_linear, (inv.linear_momentum - start.linear_momentum).norm() /
+                                                std::max(start.linear_momentum.norm(), 1e-300));
+    }
+    drift_angular = std::max(drift_angular, std::abs(inv.angular_momentum - start.angular_momentum) /
+                                                std::max(std::abs(start.angular_momentum), 1e-300));
+    drift_energy = std::max(drift_energy, std::abs(inv.energy() - start.energy()) / std::max(start.energy(), 1e-300));
+    if (flyer.n_strips() > 0) max_tip = std::max(max_tip, std::abs(flyer.strip(0).positions().back().y()));
+    max_pitch = std::max(max_pitch, std::abs(flyer.body().state().pitch));
+    newton_total += flyer.last_iterations();
+    if (n % output_every == 0 || n == n_steps) write(t);
+    progress.update(static_cast<std::size_t>(n));
+  }
+  progress.finish();
+  log->info("momentum drift: angular {:.2e}{}, energy {:.2e} over {} steps", drift_angular,
+            free_flight ? fmt::format(", linear {:.2e}", drift_linear) : std::string(), drift_energy, n_steps);
+  nlohmann::json responses;
+  responses["steps"] = n_steps;
+  responses["strips"] = flyer.n_strips();
+  responses["angular_momentum_drift"] = drift_angular;
+  if (free_flight) responses["linear_momentum_drift"] = drift_linear;
+  responses["energy_drift"] = drift_energy;
+  responses["max_abs_pitch_rad"] = max_pitch;
+  responses["final_pitch_rate"] = flyer.body().state().pitch_rate();
+  responses["max_tip_deflection_m"] = max_tip;
+  responses["newton_iterations_mean"] = n_steps > 0 ? static_cast<double>(newton_total) / static_cast<double>(n_steps) : 0.0;
+  return responses;
+}
+
+}  // namespace
+
+Scenario vacuum_scenario() {
+  return Scenario{"vacuum",
+                  "Flying body with strips in vacuum, started with a pitch rate: momentum and energy conservation",
+                  run_vacuum};
+}
+
+}  // namespace bfsi::sim
