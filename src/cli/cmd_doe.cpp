@@ -59,6 +59,7 @@ struct ModelInput {
   std::string data;
   std::vector<std::string> responses;
   std::vector<std::string> repeats;
+  std::vector<std::string> pool;
   std::string model = "2fi";
   std::vector<std::string> factors;
   std::string factors_file;
@@ -92,6 +93,7 @@ doe::AnalysisOptions analysis_options(const ModelInput& in, const std::string& r
   doe::AnalysisOptions options;
   options.response = response;
   options.repeats = in.repeats;
+  options.pool = in.pool;
   options.model = in.model;
   options.factors = gather_factors(in.factors, in.factors_file);
   options.coded_input = in.coded;
@@ -233,6 +235,7 @@ void add_analyze(CLI::App* doe_app, Action& action) {
   command->add_option("--sn", o->sn,
                       "Taguchi S/N analysis: smaller, larger, nominal, nominal-variance, nominal-target");
   command->add_option("--sn-target", o->sn_target, "Nominal value y0 of --sn nominal-target (Eq. 22)");
+  command->add_option("--pool", o->in.pool, "Factors pooled into the error of the ANOVA on S/N")->delimiter(',');
   command->add_flag("--no-summary", o->no_summary, "Skip the fit summary (mean, linear, 2FI, quadratic, cubic)");
   command->add_option("--plots", o->plots, "Write the charts (PNG and SVG) into this folder");
   command->callback([&action, o] {

@@ -63,7 +63,9 @@ std::string anova_text(const std::vector<AnovaRow>& rows, const std::vector<doub
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& r = rows[i];
     std::vector<std::string> cells{r.source, cell(r.df), cell(r.ss), cell(r.ms), cell(r.f, 5), p_cell(r.p)};
-    if (percent) cells.push_back(i < percent->size() ? fmt::format("{:.2f}", (*percent)[i]) : "");
+    if (percent) {
+      cells.push_back(i < percent->size() && std::isfinite((*percent)[i]) ? fmt::format("{:.2f}", (*percent)[i]) : "-");
+    }
     table.row(cells);
   }
   return table.str();
@@ -245,7 +247,8 @@ Analysis analyze(DesignData data, const AnalysisOptions& options) {
     }
   }
   if (options.sn)
-    a.taguchi = taguchi_analysis(data.natural, data.repeats, data.factors, *options.sn, options.sn_target);
+    a.taguchi =
+        taguchi_analysis(data.natural, data.repeats, data.factors, *options.sn, options.sn_target, options.pool);
   a.data = std::move(data);
   return a;
 }

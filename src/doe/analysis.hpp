@@ -28,9 +28,10 @@ struct AnalysisOptions {
   bool backward = false;     ///< hierarchical backward elimination of the model
   double alpha_out = 0.10;   ///< p-value above which backward elimination removes a term
   bool hierarchical = true;
-  std::optional<SnKind> sn;  ///< Taguchi S/N analysis of the response (and repeats)
-  double sn_target = 0.0;    ///< y0 of nominal-target
-  bool fit_summary = true;   ///< compare mean, linear, 2FI, quadratic, cubic
+  std::optional<SnKind> sn;       ///< Taguchi S/N analysis of the response (and repeats)
+  double sn_target = 0.0;         ///< y0 of nominal-target
+  std::vector<std::string> pool;  ///< factors pooled into the error of the ANOVA on S/N
+  bool fit_summary = true;        ///< compare mean, linear, 2FI, quadratic, cubic
 };
 
 /// The factor settings and responses read from a table.

@@ -79,7 +79,12 @@ double sn_ratio(SnKind kind, std::span<const double> y, double target) {
 }
 
 TaguchiResult taguchi_analysis(const Matrix& settings, const std::vector<std::vector<double>>& responses,
-                               const std::vector<Factor>& factors, SnKind kind, double target) {
+                               const std::vector<Factor>& factors, SnKind kind, double target,
+                               const std::vector<std::string>& pool) {
+  for (const auto& name : pool) {
+    const bool known = std::any_of(factors.begin(), factors.end(), [&](const Factor& f) { return f.name == name; });
+    if (!known) throw core::InputError(fmt::format("pool: '{}' is not a factor", name));
+  }
   const auto k = static_cast<std::size_t>(settings.cols());
   if (factors.size() != k) throw core::LogicError("taguchi_analysis: factors and settings differ");
   if (static_cast<std::size_t>(settings.rows()) != responses.size()) throw core::LogicError("taguchi_analysis: rows");
@@ -156,19 +161,35 @@ TaguchiResult taguchi_analysis(const Matrix& settings, const std::vector<std::ve
   };
   rank(&LevelTable::delta_sn, &LevelTable::rank_sn);
   rank(&LevelTable::delta_mean, &LevelTable::rank_mean);
-  const double df_total = n_runs - 1.0, df_error = df_total - df_factors;
+  const double df_total = n_runs - 1.0;
+  double df_error = df_total - df_factors, ss_error = std::max(0.0, ss_total - ss_factors);
+  std::vector<bool> pooled(out.anova.size(), false);
+  for (std::size_t j = 0; j < out.anova.size(); ++j) {
+    if (std::find(pool.begin(), pool.end(), out.anova[j].source) == pool.end()) continue;
+    pooled[j] = true;
+    df_error += out.anova[j].df;
+    ss_error += out.anova[j].ss;
+    out.anova[j].source += " (pooled)";
+  }
   if (df_error > 0) {
-    const double ss_error = std::max(0.0, ss_total - ss_factors), ms_error = ss_error / df_error;
-    for (auto& row : out.anova) {
-      if (ms_error > 0 && row.df > 0) {
+    const double ms_error = ss_error / df_error;
+    for (std::size_t j = 0; j < out.anova.size(); ++j) {
+      auto& row = out.anova[j];
+      if (!pooled[j] && ms_error > 0 && row.df > 0) {
         row.f = row.ms / ms_error;
         row.p = f_p_value(row.f, row.df, df_error);
       }
     }
-    out.anova.push_back({"Error", df_error, ss_error, ms_error, std::numeric_limits<double>::quiet_NaN(),
-                         std::numeric_limits<double>::quiet_NaN()});
+    out.anova.push_back({pool.empty() ? "Error" : "Error (with pooled)", df_error, ss_error, ms_error,
+                         std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()});
   }
-  for (const auto& row : out.anova) out.percent.push_back(ss_total > 0 ? 100.0 * row.ss / ss_total : 0.0);
+  for (std::size_t j = 0; j < out.anova.size(); ++j) {
+    // A pooled factor's share is counted in the error row.
+    const bool in_error = j < pooled.size() && pooled[j];
+    out.percent.push_back(in_error       ? std::numeric_limits<double>::quiet_NaN()
+                          : ss_total > 0 ? 100.0 * out.anova[j].ss / ss_total
+                                         : 0.0);
+  }
   out.anova.push_back({"Total", df_total, ss_total, std::numeric_limits<double>::quiet_NaN(),
                        std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()});
   return out;

@@ -56,8 +56,11 @@ struct TaguchiResult {
 };
 
 /// Taguchi analysis of runs at the natural `settings` (rows; identical rows are repeats of one run)
-/// with one or more responses per row (`responses[i]` the repeats of row i).
+/// with one or more responses per row (`responses[i]` the repeats of row i). The factors named in
+/// `pool` go into the error term of the ANOVA on S/N (Taguchi's pooling; needed when a saturated
+/// array leaves no error degrees of freedom); their rows are marked "(pooled)".
 TaguchiResult taguchi_analysis(const Matrix& settings, const std::vector<std::vector<double>>& responses,
-                               const std::vector<Factor>& factors, SnKind kind, double target = 0.0);
+                               const std::vector<Factor>& factors, SnKind kind, double target = 0.0,
+                               const std::vector<std::string>& pool = {});
 
 }  // namespace bfsi::doe

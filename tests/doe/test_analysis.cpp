@@ -292,6 +292,15 @@ TEST(SignalToNoise, TaguchiResponseTableOptimumAndAnova) {
   double ss_factors = 0;
   for (std::size_t j = 0; j < 4; ++j) ss_factors += t.anova[j].ss;
   EXPECT_NEAR(ss_factors, t.anova.back().ss, 1e-9) << "a saturated L9: the factors take all of the S/N variation";
+  // Pooling D gives an error term with 2 df and F tests of the others.
+  const TaguchiResult pooled = taguchi_analysis(settings, responses, factors, SnKind::smaller, 0.0, {"D"});
+  ASSERT_EQ(pooled.anova.size(), 6u);
+  EXPECT_EQ(pooled.anova[3].source, "D (pooled)");
+  EXPECT_EQ(pooled.anova[4].df, 2.0);
+  EXPECT_NEAR(pooled.anova[4].ss, t.anova[3].ss, 1e-12);
+  EXPECT_NEAR(pooled.anova[1].f, t.anova[1].ms / t.anova[3].ms, 1e-9);
+  EXPECT_TRUE(std::isfinite(pooled.anova[0].p));
+  EXPECT_THROW(taguchi_analysis(settings, responses, factors, SnKind::smaller, 0.0, {"Q"}), core::InputError);
 }
 
 TEST(Analysis, RoundTripFromADesignTableWithAFailedRun) {
