@@ -360,6 +360,7 @@ void add_solve(CLI::App* doe_app, Action& action) {
       auto surrogates = load_surrogates(o->in);
       if (surrogates.size() != 1) throw core::InputError("solve takes one --response");
       const doe::Surrogate& s = surrogates.front();
+      if (!std::isfinite(o->target)) throw core::InputError("--target must be a finite number");
       const std::size_t j = s.factor_index(o->factor);
       Vector x = doe::parse_point(o->at, s.factors, o->at_coded);
       if (std::isfinite(x(static_cast<Eigen::Index>(j)))) {

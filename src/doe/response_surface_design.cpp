@@ -35,8 +35,9 @@ Design central_composite(std::vector<Factor> factors, const CcdOptions& ccd, con
   const std::size_t k = factors.size();
   if (k < 2 || k > 10)
     throw core::InputError(fmt::format("a central composite design takes 2 to 10 factors, not {}", k));
-  if (ccd.alpha < 0 || !std::isfinite(ccd.alpha))
-    throw core::InputError("central composite: alpha must be > 0 (0: rotatable)");
+  if (ccd.alpha < 0 || !(ccd.alpha <= 100.0)) {
+    throw core::InputError(fmt::format("central composite: alpha = {} must be in (0, 100] (0: rotatable)", ccd.alpha));
+  }
   if (ccd.center_points < 0) throw core::InputError("central composite: center points must be 0 or more");
   // The factorial part, coded +-1, from the factorial generators (no options: replicated as a whole).
   std::vector<Factor> unit;
