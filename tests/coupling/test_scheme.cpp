@@ -118,6 +118,35 @@ TEST(CouplingScheme, ExplicitSchemesSolveOncePerStep) {
   EXPECT_NEAR(second.state()(0), 0.05, 1e-15);
 }
 
+TEST(CouplingScheme, ExplicitParallelReadsTheOtherStartValues) {
+  First first(-0.5);
+  Second second(0.5);
+  CouplingSettings settings;
+  settings.scheme = SchemeKind::explicit_parallel;
+  CouplingScheme scheme(settings, first, second);
+  scheme.initialize();
+  scheme.advance(0.1);
+  // second read y = 0 (the first's start value): x stays 0; first read x = 0: y = 0.1
+  EXPECT_EQ(second.state()(0), 0.0);
+  EXPECT_NEAR(scheme.data().at("y")(0), 0.1, 1e-15);
+}
+
+TEST(CouplingScheme, ALinearPredictorSavesIterations) {
+  double mean[2] = {0.0, 0.0};
+  for (int p = 0; p < 2; ++p) {
+    First first(-1.5);
+    Second second(0.8);
+    CouplingSettings settings = strong(AccelerationKind::constant);
+    settings.predictor = p == 0 ? PredictorKind::constant : PredictorKind::linear;
+    CouplingScheme scheme(settings, first, second);
+    scheme.initialize();
+    for (int n = 0; n < 20; ++n) scheme.advance(0.1);
+    mean[p] = scheme.totals()["iterations_mean"].get<double>();
+    EXPECT_LT((second.state() - exact(-1.5, 0.8, 0.1, 20)).norm(), 1e-8 * exact(-1.5, 0.8, 0.1, 20).norm());
+  }
+  EXPECT_LT(mean[1], mean[0]);
+}
+
 TEST(CouplingScheme, MinimumIterationsAndStopOrWarn) {
   First first(-1.5);
   Second second(0.8);
