@@ -30,9 +30,10 @@ double parse_number(std::string_view text, std::string_view spec) {
 void check_factor(Factor& factor, const std::string& where) {
   if (factor.name.empty()) throw core::InputError(fmt::format("{}: a factor needs a name", where));
   for (char c : factor.name) {
-    if (c == ',' || c == ':' || c == '+' || c == '=' || c == '^' || std::isspace(static_cast<unsigned char>(c))) {
+    if (c == ',' || c == ':' || c == '+' || c == '=' || c == '^' || c == '*' ||
+        std::isspace(static_cast<unsigned char>(c))) {
       throw core::InputError(
-          fmt::format("{}: factor name '{}' may not hold spaces or any of , : + = ^", where, factor.name));
+          fmt::format("{}: factor name '{}' may not hold spaces or any of , : + = ^ *", where, factor.name));
     }
   }
   if (!factor.levels.empty()) {
