@@ -21,14 +21,14 @@ struct Result {
 };
 
 std::filesystem::path scratch() {
-  const auto dir = std::filesystem::temp_directory_path() / "bfsi_test_doe_cli";
+  // One folder per process: ctest runs these tests in parallel, and other build trees may run them too.
+  const auto dir = std::filesystem::temp_directory_path() / ("bfsi_test_doe_cli_" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }
 
 Result run(const std::string& arguments) {
-  // One file per process: ctest runs the tests of this file in parallel.
-  const auto err_file = scratch() / ("stderr" + std::to_string(getpid()) + ".txt");
+  const auto err_file = scratch() / "stderr.txt";
   const std::string command = std::string(BFSI_EXECUTABLE) + " " + arguments + " 2>" + err_file.string();
   Result result;
   FILE* pipe = popen(command.c_str(), "r");
