@@ -112,8 +112,8 @@ void FlyingBody::set_accepted_loads(const FlyingBodyLoads& loads) {
 void FlyingBody::start_accelerations() {
   // Accelerations at t0 consistent with the strips' reactions: m_b a = F + m_b g + sum R_j,
   // I_b alpha = M + sum (M_j + c_j x R_j), each R_j from a strip solve over a vanishing step
-  // (its inertia answers the base acceleration at once); nothing is accepted. Without this the
-  // trapezoidal rule would carry a spurious alternating acceleration from the start.
+  // (its inertia answers the base acceleration at once). Without this the trapezoidal rule would
+  // carry a spurious alternating acceleration from the start.
   external_n_ = external_resultants(body_.accepted_state(), loads_n_);
   invariants_n_ = invariants_of(body_.accepted_state());
   fresh_ = true;
@@ -163,8 +163,13 @@ void FlyingBody::start_accelerations() {
   }
   const Vector3 linear = n_unknowns_ == 3 ? Vector3(x(0), x(1), 0.0) : Vector3::Zero();
   body_.set_accepted_accelerations(linear, Vector3(0.0, 0.0, x(n_unknowns_ - 1)));
-  // The strips now hold the trial state of the vanishing step; the accepted invariants were taken
-  // before it, and accept() before the next solve() commits nothing.
+  // The strips accept the vanishing step at the consistent accelerations: their accepted base
+  // motion and loads are then the body's at t0 (a strip starts with none; a first step ramping the
+  // rate from 0 to w0 would be wrong), at the cost of a state advanced by 1e-7 s.
+  balance(x);
+  for (auto& strip : strips_) strip->accept();
+  external_n_ = external_resultants(body_.accepted_state(), loads_n_);
+  invariants_n_ = invariants_of(body_.accepted_state());
 }
 
 FlyingBody::Kinematics FlyingBody::kinematics_from(const Eigen::VectorXd& accelerations, double dt) const {
