@@ -208,12 +208,13 @@ void NonlinearStrip::assemble(const Evaluation& eval, Vector& residual, BandMatr
     Vector6 force = element.force;
     Matrix6 damping = Matrix6::Zero();
     if (tau > 0.0) {
-      Vector6 rates;
-      rates << velocity(v, e), rotation(v, e), velocity(v, e + 1), rotation(v, e + 1);
-      const BeamSection& s = sections_[static_cast<std::size_t>(e)];
-      const Eigen::Matrix3d D = Vector3(s.EA, s.GA, s.EI).asDiagonal();
-      force += tau * h_ * element.B.transpose() * (D * (element.B * rates));
-      if (jacobian != nullptr) damping = tau * h_ * element.B.transpose() * D * element.B;
+      // Bending only: M_d = tau EI dk/dt with k linear in the rotations, so the tangent is exact.
+      const double c = tau * sections_[static_cast<std::size_t>(e)].EI / h_;
+      const double rate = rotation(v, e + 1) - rotation(v, e);
+      force[2] -= c * rate;
+      force[5] += c * rate;
+      damping(2, 2) = damping(5, 5) = c;
+      damping(2, 5) = damping(5, 2) = -c;
     }
     for (int l = 0; l < 6; ++l) {
       const int node_l = e + l / 3;
@@ -268,8 +269,13 @@ int NonlinearStrip::newton(Vector& d, Update update) const {
     const Evaluation eval = update(d);
     assemble(eval, residual, &jacobian);
     if (!residual.allFinite()) return -1;
-    const Vector step = jacobian.solve(-residual);
+    Vector step = jacobian.solve(-residual);
     if (!step.allFinite()) return -1;
+    // Limit the rotation increment to 0.5 rad (scaling the whole step) so that a large load step
+    // cannot throw the iterate onto another branch.
+    double largest_rotation = 0.0;
+    for (int i = 2; i < n; i += 3) largest_rotation = std::max(largest_rotation, std::abs(step[i]));
+    if (largest_rotation > 0.5) step *= 0.5 / largest_rotation;
     d += step;
     double translation = 0.0, rotation_step = 0.0;
     for (int i = 0; i < n; i += 3) {

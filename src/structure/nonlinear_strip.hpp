@@ -22,8 +22,10 @@ namespace bfsi::structure {
 ///   I_rot (alpha + theta'') + m_int(q) = 0,
 /// i.e. the strip keeps the full absolute acceleration of the root-frame motion: translation,
 /// angular acceleration, centripetal and Coriolis terms; centrifugal stiffening and the tension of
-/// axial loads come from the geometric nonlinearity. Damping: Kelvin-Voigt on the strain rates with a
-/// retardation time that gives strip.damping[0] at the first mode (objective under large rotation).
+/// axial loads come from the geometric nonlinearity. Damping: Kelvin-Voigt on the curvature rate,
+/// M_d = tau EI dk/dt, with tau = 2 zeta_1 / omega_1 so that the first bending mode has the damping
+/// ratio strip.damping[0] (and mode i about zeta_1 omega_i / omega_1); it is objective under large
+/// rotations. The stiff axial and shear modes are left to the integrator's dissipation (rho_inf < 1).
 class NonlinearStrip final : public StripModel {
 public:
   explicit NonlinearStrip(const StripConfig& config);

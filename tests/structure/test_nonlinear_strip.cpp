@@ -110,8 +110,8 @@ TEST(NonlinearStrip, FollowerPressureBendsWithTheChordMoment) {
   }
   EXPECT_LT(worst, 2e-3 * 0.5 * p * L * L);
   EXPECT_GT(beam.rotations().back(), 0.3);
-  // A fixed-direction load of the same size deflects the strip more than the follower... no: less,
-  // as the follower keeps pushing normal to the strip; compare tip deflections.
+  // The follower keeps pushing normal to the bent strip: it lifts the tip higher than a load of the
+  // same size fixed along y, whose lever arm shrinks as the strip bends.
   StripLoads fixed = zero_loads(*strip);
   fixed.normal.assign(strip->stations().size(), p);
   auto other = make_strip_model(config);

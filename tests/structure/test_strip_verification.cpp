@@ -249,6 +249,25 @@ TEST(StripVerification, ElasticaUnderATipLoad) {
   }
 }
 
+TEST(StripVerification, ElasticaConvergesWithElements) {
+  // P L^2/EI = 3: error of the tip deflection against the elastica (shooting value 0.603253) as the
+  // elements are refined. The discretisation error of the linear elements (second order) and the
+  // shear and axial flexibility of the real strip (h/L = 0.015, about +1e-4) have opposite signs, so
+  // the error does not fall at a clean rate.
+  const double reference = 0.603253;
+  std::printf("elements  v/L       error\n");
+  for (int n : {10, 20, 40, 80}) {
+    const StripConfig config = testing::flap_config(StripModelKind::nonlinear, 4, n);
+    auto strip = make_strip_model(config);
+    StripLoads loads = zero_loads(*strip);
+    loads.tip_force = Vector2(0.0, 3.0 * config.bending_stiffness / (config.length * config.length));
+    strip->solve_static(loads, BaseMotion{});
+    const double error = strip->positions().back().y() / config.length / reference - 1.0;
+    std::printf("%5d     %.6f  %+.3e\n", n, strip->positions().back().y() / config.length, error);
+    EXPECT_LT(std::abs(error), n >= 20 ? 5e-4 : 2e-3) << n << " elements";
+  }
+}
+
 TEST(StripVerification, NonlinearEnergyInFreeVibration) {
   // Released from the static shape under P L^2/EI = 2 (tip 0.49 L), undamped, generalized-alpha with
   // rho_inf = 0.95 and T1/200: the total energy stays within 0.5% over three periods (it only decays,
