@@ -375,21 +375,25 @@ MeshData generate_naca0012(const AirfoilSpec& spec, const std::filesystem::path&
       return geo::addPoint(0.5 + dx * std::cos(angle) + y * std::sin(angle), -dx * std::sin(angle) + y * std::cos(angle),
                            0.0);
     };
+    // Three splines, so that the leading edge lies inside one of them and has no kink: the upper
+    // surface from the trailing edge to x_j, the nose from x_j over the leading edge back to x_j,
+    // and the lower surface from x_j to the trailing edge.
     const int n = spec.profile_points;
+    auto station = [&](int i) { return 0.5 * (1.0 + std::cos(std::numbers::pi * i / n)); };  // i = 0: TE
+    const int joint = n / 2;  // x_j = 0.5
     const int te = point(1.0, 0.0);
     const int le = point(0.0, 0.0);
-    std::vector<int> upper{te}, lower{le};
-    for (int i = 1; i < n; ++i) {
-      const double x = 0.5 * (1.0 + std::cos(std::numbers::pi * i / n));  // from the TE to the LE
-      upper.push_back(point(x, naca0012_half_thickness(x)));
-    }
-    upper.push_back(le);
-    for (int i = n - 1; i >= 1; --i) {
-      const double x = 0.5 * (1.0 + std::cos(std::numbers::pi * i / n));  // from the LE to the TE
-      lower.push_back(point(x, -naca0012_half_thickness(x)));
-    }
+    std::vector<int> upper{te}, nose, lower;
+    for (int i = 1; i <= joint; ++i) upper.push_back(point(station(i), naca0012_half_thickness(station(i))));
+    nose.push_back(upper.back());
+    for (int i = joint + 1; i < n; ++i) nose.push_back(point(station(i), naca0012_half_thickness(station(i))));
+    nose.push_back(le);
+    for (int i = n - 1; i >= joint; --i) nose.push_back(point(station(i), -naca0012_half_thickness(station(i))));
+    lower.push_back(nose.back());
+    for (int i = joint - 1; i >= 1; --i) lower.push_back(point(station(i), -naca0012_half_thickness(station(i))));
     lower.push_back(te);
     const int su = geo::addSpline(upper);
+    const int sn = geo::addSpline(nose);
     const int sl = geo::addSpline(lower);
     const double r = spec.farfield_radius;
     const int c = geo::addPoint(0.5, 0, 0);
@@ -398,17 +402,18 @@ MeshData generate_naca0012(const AirfoilSpec& spec, const std::filesystem::path&
     const int a1 = geo::addCircleArc(f1, c, f2), a2 = geo::addCircleArc(f2, c, f3), a3 = geo::addCircleArc(f3, c, f4),
               a4 = geo::addCircleArc(f4, c, f1);
     const int outer = geo::addCurveLoop({a1, a2, a3, a4});
-    const int inner = geo::addCurveLoop({su, sl});
+    const int inner = geo::addCurveLoop({su, sn, sl});
     const int surface = geo::addPlaneSurface({outer, inner});
     geo::synchronize();
-    physical(1, {su, sl}, "wall");
+    physical(1, {su, sn, sl}, "wall");
     physical(1, {a1, a2, a3, a4}, "farfield");
     physical(2, {surface}, "fluid");
 
     namespace field = gmsh::model::mesh::field;
     const double scale = std::pow(2.0, spec.refinement);
     const int d_wall = field::add("Distance");
-    set_field_numbers(d_wall, {"CurvesList", "EdgesList"}, {static_cast<double>(su), static_cast<double>(sl)});
+    set_field_numbers(d_wall, {"CurvesList", "EdgesList"},
+                      {static_cast<double>(su), static_cast<double>(sn), static_cast<double>(sl)});
     set_field_number(d_wall, {"NumPointsPerCurve", "NNodesByEdge", "Sampling"}, 4.0 * n);
     const int d_edge = field::add("Distance");
     set_field_numbers(d_edge, {"PointsList", "NodesList"}, {static_cast<double>(le), static_cast<double>(te)});

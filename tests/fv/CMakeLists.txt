@@ -3,6 +3,15 @@ bfsi_add_test(test_fv_kernels
   DEPS bfsi_fluid
   LABELS unit)
 bfsi_add_test(test_fv_verification
-  SOURCES test_vortex.cpp
+  SOURCES test_vortex.cpp test_shock_tube.cpp
   DEPS bfsi_fluid
   LABELS verification)
+bfsi_add_test(test_fv_naca_short
+  SOURCES test_naca_short.cpp
+  DEPS bfsi_fluid
+  LABELS verification)
+bfsi_add_test(test_fv_naca
+  SOURCES test_naca.cpp
+  DEPS bfsi_fluid
+  LABELS validation
+  TIMEOUT 3600)

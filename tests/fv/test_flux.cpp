@@ -85,11 +85,13 @@ TEST(FvFlux, MirrorStateGivesPurePressureFlux) {
 }
 
 TEST(FvFlux, ResolvesAStationaryContact) {
-  // Roe, HLLC and AUSM+-up keep a contact at rest exact: no mass flux across it.
+  // Roe (without the linear-wave entropy fix), HLLC and AUSM+-up keep a contact at rest exact.
   const Vector3 n = Vector3::UnitY();
   const Primitive l = prim(1.0, 0.0, 0.0, 0.0, 1e5), r = prim(0.125, 0.0, 0.0, 0.0, 1e5);
+  FluxOptions exact_contacts;
+  exact_contacts.entropy_fix_linear = 0.0;
   for (FluxScheme s : {FluxScheme::roe, FluxScheme::hllc, FluxScheme::ausm_up}) {
-    const State f = convective_flux(s, l, r, n, 0.0, kGas, {});
+    const State f = convective_flux(s, l, r, n, 0.0, kGas, exact_contacts);
     EXPECT_NEAR(f[0], 0.0, 1e-10) << to_string(s);
     EXPECT_NEAR(f[2], 1e5, 1e-6) << to_string(s);
   }

@@ -71,8 +71,12 @@ State roe_flux(const Primitive& left, const Primitive& right, const Vector3& n, 
   const RoeAverage a = roe_average(left, right, n, gas);
   const double delta = std::max(options.entropy_fix * a.c, 1e-300);
   const double q = a.vn - grid_speed;
-  // The fix widens only the acoustic (genuinely nonlinear) waves, so that contacts stay sharp.
-  const double l1 = harten(q - a.c, delta), l4 = harten(q + a.c, delta), l2 = std::abs(q);
+  // The acoustic (genuinely nonlinear) waves get the full fix; the linear waves a separate width
+  // (zero keeps a stationary contact exact, a small one makes |lambda| smooth at stagnation points,
+  // which steady implicit solves need).
+  const double l1 = harten(q - a.c, delta), l4 = harten(q + a.c, delta);
+  const double delta_linear = options.entropy_fix_linear * a.c;
+  const double l2 = delta_linear > 0.0 ? harten(q, delta_linear) : std::abs(q);
 
   const double drho = right[0] - left[0];
   const double dp = right[4] - left[4];

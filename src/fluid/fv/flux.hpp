@@ -15,7 +15,8 @@ FluxScheme parse_flux_scheme(const std::string& name);
 
 /// Parameters of the flux functions.
 struct FluxOptions {
-  double entropy_fix = 0.1;   ///< Roe: Harten's delta as a fraction of the Roe-averaged sound speed
+  double entropy_fix = 0.1;   ///< Roe: Harten's delta of the acoustic waves / Roe-averaged sound speed
+  double entropy_fix_linear = 0.05;  ///< Roe: the same for the entropy and shear waves (0: exact contacts)
   double mach_ref = 0.3;      ///< AUSM+-up: reference (free-stream) Mach number of the low-speed scaling
 };
 

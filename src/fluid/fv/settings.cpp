@@ -26,6 +26,16 @@ TimeScheme parse_time_scheme(const std::string& name) {
   throw core::InputError(fmt::format("unknown time scheme '{}' (rk3, implicit, bdf2)", name));
 }
 
+std::string to_string(LinearSolver solver) {
+  return solver == LinearSolver::lusgs ? "lusgs" : "gmres";
+}
+
+LinearSolver parse_linear_solver(const std::string& name) {
+  if (name == "lusgs") return LinearSolver::lusgs;
+  if (name == "gmres") return LinearSolver::gmres;
+  throw core::InputError(fmt::format("unknown linear solver '{}' (lusgs, gmres)", name));
+}
+
 std::string to_string(Limiter limiter) {
   switch (limiter) {
     case Limiter::none: return "none";
@@ -66,6 +76,8 @@ void declare_schema(io::Schema& schema) {
   schema.add_string("fluid.fv.flux", "roe").choices({"roe", "hllc", "ausm_up", "rusanov"}).doc("Convective flux");
   schema.add_real("fluid.fv.entropy_fix", 0.1).range(0.0, 1.0).unit("-")
       .doc("Roe: Harten's entropy-fix width as a fraction of the speed of sound");
+  schema.add_real("fluid.fv.entropy_fix_linear", 0.05).range(0.0, 1.0).unit("-")
+      .doc("Roe: entropy-fix width of the entropy and shear waves (0 keeps contacts exact; > 0 helps steady convergence)");
   schema.add_real("fluid.fv.mach_ref", 0.3).range(1e-4, 1.0).unit("-")
       .doc("AUSM+-up: reference Mach number of the low-speed scaling (about the free-stream Mach)");
   schema.add_integer("fluid.fv.order", 2).range(1, 2).doc("Spatial order: 1 or 2 (MUSCL, least-squares gradients)");
@@ -101,6 +113,11 @@ void declare_schema(io::Schema& schema) {
   schema.add_integer("fluid.fv.time.max_iterations", 5000).range(1, 100000000).doc("Steady: most iterations");
   schema.add_real("fluid.fv.time.tolerance", 1e-8).positive().unit("-")
       .doc("Steady: stop when the density residual has dropped by this factor");
+  schema.add_string("fluid.fv.time.linear_solver", "gmres").choices({"gmres", "lusgs"})
+      .doc("Implicit steps: gmres (first-order Jacobian, block ILU(0)) or lusgs (matrix-free LU-SGS)");
+  schema.add_integer("fluid.fv.time.krylov_iterations", 30).range(1, 1000).doc("gmres: most iterations per step");
+  schema.add_real("fluid.fv.time.krylov_tolerance", 0.05).range(1e-12, 1.0).unit("-")
+      .doc("gmres: relative drop of the linear residual per step");
   schema.add_real("fluid.fv.time.time_step", 0.0).non_negative().unit("s").doc("Unsteady: physical time step");
   schema.add_integer("fluid.fv.time.steps", 0).range(0, 100000000).doc("Unsteady: physical steps (0: steady run)");
   schema.add_integer("fluid.fv.time.inner_iterations", 40).range(1, 100000)
@@ -140,6 +157,7 @@ Settings settings_from_case(const io::Case& config) {
   Settings s;
   s.flux = parse_flux_scheme(config.string("fluid.fv.flux"));
   s.flux_options.entropy_fix = config.real("fluid.fv.entropy_fix");
+  s.flux_options.entropy_fix_linear = config.real("fluid.fv.entropy_fix_linear");
   s.flux_options.mach_ref = config.real("fluid.fv.mach_ref");
   s.order = static_cast<int>(config.integer("fluid.fv.order"));
   s.limiter = parse_limiter(config.string("fluid.fv.limiter"));
@@ -164,6 +182,9 @@ Settings settings_from_case(const io::Case& config) {
   s.first_order_iterations = static_cast<int>(config.integer("fluid.fv.time.first_order_iterations"));
   s.max_iterations = static_cast<int>(config.integer("fluid.fv.time.max_iterations"));
   s.tolerance = config.real("fluid.fv.time.tolerance");
+  s.linear_solver = parse_linear_solver(config.string("fluid.fv.time.linear_solver"));
+  s.krylov_iterations = static_cast<int>(config.integer("fluid.fv.time.krylov_iterations"));
+  s.krylov_tolerance = config.real("fluid.fv.time.krylov_tolerance");
   s.time_step = config.real("fluid.fv.time.time_step");
   s.steps = static_cast<int>(config.integer("fluid.fv.time.steps"));
   s.inner_iterations = static_cast<int>(config.integer("fluid.fv.time.inner_iterations"));

@@ -20,6 +20,14 @@ enum class TimeScheme {
 std::string to_string(TimeScheme scheme);
 TimeScheme parse_time_scheme(const std::string& name);
 
+/// The linear solver of an implicit pseudo-time step.
+enum class LinearSolver {
+  lusgs,  ///< matrix-free LU-SGS on a scalar-dissipation Jacobian (one forward and one backward sweep)
+  gmres,  ///< first-order Jacobian (finite differences of the flux, 5x5 blocks), GMRES + block ILU(0)
+};
+std::string to_string(LinearSolver solver);
+LinearSolver parse_linear_solver(const std::string& name);
+
 /// Free-stream state from Mach number, angles, static pressure and temperature. The velocity is
 /// V (cos a cos b, sin a cos b, sin b): alpha turns the flow in the x-y plane.
 struct FreeStream {
@@ -54,6 +62,10 @@ struct Settings {
   int order = 2;  ///< 1: piecewise constant; 2: MUSCL with least-squares gradients
   Limiter limiter = Limiter::venkatakrishnan;
   double venkatakrishnan_k = 5.0;
+  /// Far field by the Riemann-invariant state (true) or by the flux against the free stream (false).
+  bool characteristic_farfield = true;
+  /// Fit the gradients of slip-wall cells without the mirror ghost (where well conditioned).
+  bool slip_wall_gradient_without_ghost = false;
   FreeStream freestream;
   std::vector<BoundarySpec> boundaries;
 
@@ -68,6 +80,9 @@ struct Settings {
   int steps = 0;                  ///< unsteady: physical time steps (0: steady run)
   int inner_iterations = 40;      ///< dual time: most pseudo-time iterations per physical step
   double inner_tolerance = 1e-3;  ///< dual time: drop of the unsteady residual per physical step
+  LinearSolver linear_solver = LinearSolver::gmres;
+  int krylov_iterations = 30;     ///< gmres: most iterations per pseudo-time step
+  double krylov_tolerance = 0.05; ///< gmres: relative drop of the linear residual
   int threads = 0;                ///< 0: OpenMP's default
 
   std::vector<std::string> load_patches;  ///< empty: every wall patch

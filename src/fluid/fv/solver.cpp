@@ -2,6 +2,7 @@
 #include "fluid/fv/solver.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <fmt/format.h>
 
@@ -88,23 +89,42 @@ Solver::Solver(const mesh::Mesh& mesh, Settings settings)
 
   // Weighted least squares (weights 1/|d|^2): M = sum w d d^T over the faces of a cell; in 2D the
   // z row is set to identity so that the z gradient is zero.
+  // A curved slip wall carries a normal pressure gradient that a mirror ghost would cancel: cells
+  // with enough interior neighbours leave their slip-wall faces out of the fit.
   lsq_inverse_.assign(n_, Matrix3::Identity());
+  skip_slip_.assign(n_, 0);
   eps2_scale_.assign(n_, 0.0);
   const double dim = mesh_.dim();
   for (Index c = 0; c < mesh_.n_cells(); ++c) {
-    Matrix3 m = Matrix3::Zero();
     const auto faces = mesh_.cell_faces(c);
     const auto signs = mesh_.cell_face_signs(c);
-    for (std::size_t k = 0; k < faces.size(); ++k) {
-      const Index f = faces[k];
-      const Index other = signs[k] > 0 ? mesh_.neighbour(f) : mesh_.owner(f);
-      const Vector3 d = (other >= 0 ? mesh_.cell_centre(other) : boundary_point(f)) - mesh_.cell_centre(c);
-      m += d * d.transpose() / d.squaredNorm();
-    }
-    if (mesh_.dim() == 2) {
-      m.row(2).setZero();
-      m.col(2).setZero();
-      m(2, 2) = 1.0;
+    auto normal_matrix = [&](bool skip) {
+      Matrix3 m = Matrix3::Zero();
+      for (std::size_t k = 0; k < faces.size(); ++k) {
+        const Index f = faces[k];
+        const Index other = signs[k] > 0 ? mesh_.neighbour(f) : mesh_.owner(f);
+        if (other < 0 && skip && face_bc_[static_cast<std::size_t>(f - mesh_.n_interior_faces())].type ==
+                                     BoundaryType::slip_wall) {
+          continue;
+        }
+        const Vector3 d = (other >= 0 ? mesh_.cell_centre(other) : boundary_point(f)) - mesh_.cell_centre(c);
+        m += d * d.transpose() / d.squaredNorm();
+      }
+      if (mesh_.dim() == 2) {
+        m.row(2).setZero();
+        m.col(2).setZero();
+        m(2, 2) = 1.0;
+      }
+      return m;
+    };
+    Matrix3 m = normal_matrix(true);
+    // Well conditioned without the wall: smallest eigenvalue not tiny against the largest.
+    const Eigen::SelfAdjointEigenSolver<Matrix3> eigen(m);
+    if (settings_.slip_wall_gradient_without_ghost &&
+        eigen.eigenvalues().minCoeff() > 0.05 * eigen.eigenvalues().maxCoeff()) {
+      skip_slip_[static_cast<std::size_t>(c)] = 1;
+    } else {
+      m = normal_matrix(false);
     }
     lsq_inverse_[static_cast<std::size_t>(c)] = m.inverse();
     const double h = std::pow(mesh_.cell_volume(c), 1.0 / dim) / settings_.reference_length;
@@ -179,7 +199,11 @@ Primitive Solver::ghost(Index f, const Primitive& inside, double t) const {
   const Vector3 n = mesh_.face_area(f) / mesh_.face_area_magnitude(f);
   const IdealGas& gas = settings_.gas;
   switch (bc.type) {
-    case BoundaryType::farfield: return farfield_state(inside, freestream_, n, grid_speed(f), gas);
+    case BoundaryType::farfield:
+      // The Riemann flux against the free stream itself picks the incoming characteristics without
+      // the switch of the Riemann-invariant state, which can keep a steady solve from converging.
+      return settings_.characteristic_farfield ? farfield_state(inside, freestream_, n, grid_speed(f), gas)
+                                               : freestream_;
     case BoundaryType::inflow_total: return inflow_total_state(inside, bc.p0, bc.t0, bc.direction, gas);
     case BoundaryType::outflow_pressure: return outflow_pressure_state(inside, bc.spec->pressure, n, gas);
     case BoundaryType::slip_wall:
@@ -244,6 +268,10 @@ void Solver::compute_gradients(double t) {
         d = mesh_.cell_centre(other) - mesh_.cell_centre(c);
         dw = gather_w(other) - wc;
       } else {
+        if (skip_slip_[static_cast<std::size_t>(c)] &&
+            face_bc_[static_cast<std::size_t>(f - mesh_.n_interior_faces())].type == BoundaryType::slip_wall) {
+          continue;
+        }
         d = boundary_point(f) - mesh_.cell_centre(c);
         dw = ghost(f, wc, t) - wc;
       }
@@ -505,21 +533,115 @@ void Solver::lusgs(const std::vector<State>& rhs, double diag_extra_per_volume, 
   }
 }
 
+void Solver::assemble_jacobian(double t, double diag_extra_per_volume) {
+  const IdealGas& gas = settings_.gas;
+  if (jacobian_.n_rows() != mesh_.n_cells()) {
+    std::vector<std::vector<int>> neighbours(n_);
+    for (Index f = 0; f < mesh_.n_interior_faces(); ++f) {
+      neighbours[static_cast<std::size_t>(mesh_.owner(f))].push_back(mesh_.neighbour(f));
+      neighbours[static_cast<std::size_t>(mesh_.neighbour(f))].push_back(mesh_.owner(f));
+    }
+    jacobian_ = BlockSystem(neighbours);
+    jac_left_.assign(nf_, Block::Zero());
+    jac_right_.assign(nf_, Block::Zero());
+  }
+  const auto nf = static_cast<Index>(nf_);
+  const double c_inf = sound_speed(freestream_, gas);
+  // Perturbation sizes per conservative variable, from the free-stream magnitudes.
+  const std::array<double, kNumVars> scale{freestream_[0], freestream_[0] * c_inf, freestream_[0] * c_inf,
+                                           freestream_[0] * c_inf, freestream_[4] / (gas.gamma - 1.0)};
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (Index f = 0; f < nf; ++f) {
+    const Index o = mesh_.owner(f), nb = mesh_.neighbour(f);
+    const Vector3 unit = mesh_.face_area(f) / mesh_.face_area_magnitude(f);
+    const double mag = mesh_.face_area_magnitude(f), vg = grid_speed(f);
+    const State uo = conservative(o);
+    const State un = nb >= 0 ? conservative(nb) : State::Zero();
+    auto flux_of = [&](const State& ul, const State& ur) {
+      const Primitive wl = to_primitive(ul, gas);
+      const Primitive wr = nb >= 0 ? to_primitive(ur, gas) : ghost(f, wl, t);
+      return State(convective_flux(settings_.flux, wl, wr, unit, vg, gas, settings_.flux_options) * mag);
+    };
+    const State base = flux_of(uo, un);
+    for (int k = 0; k < kNumVars; ++k) {
+      const double eps = 1e-7 * (std::abs(uo[k]) + scale[static_cast<std::size_t>(k)]);
+      State up = uo;
+      up[k] += eps;
+      jac_left_[static_cast<std::size_t>(f)].col(k) = (flux_of(up, un) - base) / eps;
+      if (nb >= 0) {
+        const double epsr = 1e-7 * (std::abs(un[k]) + scale[static_cast<std::size_t>(k)]);
+        State ur = un;
+        ur[k] += epsr;
+        jac_right_[static_cast<std::size_t>(f)].col(k) = (flux_of(uo, ur) - base) / epsr;
+      }
+    }
+  }
+  jacobian_.set_zero();
+  for (Index f = 0; f < nf; ++f) {
+    const int o = mesh_.owner(f), nb = mesh_.neighbour(f);
+    const Block& jl = jac_left_[static_cast<std::size_t>(f)];
+    const double lv = lambda_v_[static_cast<std::size_t>(f)];
+    jacobian_.diagonal(o) += jl;
+    jacobian_.diagonal(o).diagonal().array() += lv;
+    if (nb >= 0) {
+      const Block& jr = jac_right_[static_cast<std::size_t>(f)];
+      jacobian_.block(o, nb) += jr;
+      jacobian_.block(o, nb).diagonal().array() -= lv;
+      jacobian_.block(nb, o) -= jl;
+      jacobian_.block(nb, o).diagonal().array() -= lv;
+      jacobian_.diagonal(nb) -= jr;
+      jacobian_.diagonal(nb).diagonal().array() += lv;
+    }
+  }
+  for (Index c = 0; c < mesh_.n_cells(); ++c) {
+    const double v = mesh_.cell_volume(c);
+    jacobian_.diagonal(c).diagonal().array() += v / dt_[static_cast<std::size_t>(c)] + v * diag_extra_per_volume;
+  }
+}
+
+void Solver::implicit_solve(double t, const std::vector<State>& rhs, double diag_extra_per_volume,
+                            std::vector<State>& du) {
+  if (settings_.linear_solver == LinearSolver::lusgs) {
+    lusgs(rhs, diag_extra_per_volume, du);
+    ++linear_iterations_;
+    return;
+  }
+  assemble_jacobian(t, diag_extra_per_volume);
+  jacobian_.factorize();
+  Eigen::VectorXd b(static_cast<Eigen::Index>(kNumVars * n_)), x;
+  for (std::size_t c = 0; c < n_; ++c) b.segment<kNumVars>(static_cast<Eigen::Index>(kNumVars * c)) = rhs[c];
+  linear_iterations_ += jacobian_.gmres(b, x, settings_.krylov_tolerance, settings_.krylov_iterations,
+                                        settings_.krylov_iterations);
+  du.resize(n_);
+  for (std::size_t c = 0; c < n_; ++c) du[c] = x.segment<kNumVars>(static_cast<Eigen::Index>(kNumVars * c));
+}
+
 int Solver::apply_update(const std::vector<State>& du) {
+  // Each cell takes the update scaled so that density and pressure change by at most 20 % (the
+  // start-up transient of a large pseudo-time step), halved further if it is still unphysical.
+  constexpr double kMaxChange = 0.2;
   int damped = 0;
   for (Index c = 0; c < mesh_.n_cells(); ++c) {
     State u;
     for (int k = 0; k < kNumVars; ++k) u[k] = var(u_, k, c);
+    const State& d = du[static_cast<std::size_t>(c)];
+    const Primitive w = gather_w(c);
     double alpha = 1.0;
-    State next = u + du[static_cast<std::size_t>(c)];
-    int halvings = 0;
-    while (!physical(to_primitive(next, settings_.gas)) && halvings < 12) {
-      alpha *= 0.5;
-      next = u + alpha * du[static_cast<std::size_t>(c)];
-      ++halvings;
+    State next = u + d;
+    Primitive wn = to_primitive(next, settings_.gas);
+    const double change = std::max(std::abs(wn[0] - w[0]) / w[0], std::abs(wn[4] - w[4]) / w[4]);
+    if (!(change <= kMaxChange)) {
+      alpha = std::isfinite(change) ? kMaxChange / change : 0.5;
+      next = u + alpha * d;
+      wn = to_primitive(next, settings_.gas);
+      ++damped;
     }
-    if (halvings > 0) ++damped;
-    if (!physical(to_primitive(next, settings_.gas))) next = u;
+    for (int halvings = 0; !physical(wn) && halvings < 12; ++halvings) {
+      alpha *= 0.5;
+      next = u + alpha * d;
+      wn = to_primitive(next, settings_.gas);
+    }
+    if (!physical(wn)) next = u;
     for (int k = 0; k < kNumVars; ++k) u_[static_cast<std::size_t>(k) * n_ + static_cast<std::size_t>(c)] = next[k];
   }
   update_primitives();
@@ -588,11 +710,17 @@ SteadyResult Solver::solve_steady(const Monitor& monitor) {
         update_primitives();
       }
     } else {
+      // CFL control: grow while the residual falls, back off when it rises or updates are damped.
+      if (it > 0) {
+        const double previous = result.history[result.history.size() - 2];
+        if (norms.density() > 2.0 * previous) cfl = std::max(settings_.cfl, 0.5 * cfl);
+        else if (norms.density() < previous) cfl = std::min(settings_.cfl_max, cfl * settings_.cfl_growth);
+      }
       local_time_steps(cfl, 0.0);
       for (Index c = 0; c < mesh_.n_cells(); ++c) rhs[static_cast<std::size_t>(c)] = -residual(c);
-      lusgs(rhs, 0.0, du);
+      implicit_solve(time_, rhs, 0.0, du);
       const int damped = apply_update(du);
-      cfl = damped > 0 ? std::max(settings_.cfl, 0.1 * cfl) : std::min(settings_.cfl_max, cfl * settings_.cfl_growth);
+      if (damped > mesh_.n_cells() / 100) cfl = std::max(settings_.cfl, 0.5 * cfl);
     }
   }
   compute_residual(time_);
@@ -658,9 +786,10 @@ int Solver::step_dual_time(double dt) {
     if (inner == 0) reference = norm;
     if (reference == 0.0 || (inner > 0 && norm < settings_.inner_tolerance * reference)) break;
     local_time_steps(cfl, 0.0);
-    lusgs(rhs, a / dt, du);
+    implicit_solve(t_new, rhs, a / dt, du);
     const int damped = apply_update(du);
-    cfl = damped > 0 ? std::max(settings_.cfl, 0.1 * cfl) : std::min(settings_.cfl_max, cfl * settings_.cfl_growth);
+    cfl = damped > mesh_.n_cells() / 100 ? std::max(settings_.cfl, 0.5 * cfl)
+                                         : std::min(settings_.cfl_max, cfl * settings_.cfl_growth);
   }
   u_n_ = std::move(un);  // becomes U^(n-1) of the next step
   time_ = t_new;

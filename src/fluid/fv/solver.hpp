@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "fluid/fv/block_system.hpp"
 #include "fluid/fv/settings.hpp"
 #include "mesh/mesh.hpp"
 
@@ -104,6 +105,8 @@ public:
   /// vorticity) as a VTU file for ParaView.
   void write_vtu(const std::filesystem::path& file);
 
+  /// Linear-solver iterations summed over the run.
+  int linear_iterations() const { return linear_iterations_; }
   /// Number of threads the loops use.
   int n_threads() const { return threads_; }
 
@@ -131,6 +134,10 @@ private:
   void compute_fluxes(double t);
   void local_time_steps(double cfl, double physical_dt_factor);
   void lusgs(const std::vector<State>& rhs, double diag_extra_per_volume, std::vector<State>& du) const;
+  /// First-order flux Jacobian by finite differences plus V/dt (+ V diag_extra) on the diagonal.
+  void assemble_jacobian(double t, double diag_extra_per_volume);
+  /// Solves the implicit pseudo-time step with the settings' linear solver.
+  void implicit_solve(double t, const std::vector<State>& rhs, double diag_extra_per_volume, std::vector<State>& du);
   /// U += du with a positivity guard; returns the number of cells whose update was damped.
   int apply_update(const std::vector<State>& du);
   void check_finite(const ResidualNorms& norms, int iteration) const;
@@ -152,12 +159,16 @@ private:
   // Structure-of-arrays cell data: variable k of cell c at [k * n_cells + c].
   std::vector<double> u_, w_, grad_, limiter_, res_;
   std::vector<Matrix3> lsq_inverse_;
+  std::vector<char> skip_slip_;      ///< cell fits its gradient without its slip-wall faces
   std::vector<double> eps2_scale_;  ///< Venkatakrishnan: (K h / L)^3 per cell
   std::vector<double> flux_;        ///< per face, variable k of face f at [k * n_faces + f]
   std::vector<double> lambda_c_, lambda_v_;  ///< face spectral radii times area
   std::vector<double> dt_;                   ///< local pseudo time steps
   std::vector<Vector3> bforce_p_, bforce_v_; ///< per boundary face
   std::vector<State> u_n_, u_nm1_;           ///< dual time: the last two physical levels
+  BlockSystem jacobian_;
+  std::vector<Block> jac_left_, jac_right_;  ///< per face: d(flux)/d(U owner), d(flux)/d(U neighbour)
+  int linear_iterations_ = 0;
   int physical_steps_ = 0;
 };
 

@@ -6,5 +6,6 @@ list(APPEND BFSI_FLUID_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/settings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/solver.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtu.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/block_system.cpp
   ${CMAKE_CURRENT_LIST_DIR}/exact_riemann.cpp)
 list(APPEND BFSI_FLUID_DEPS OpenMP::OpenMP_CXX)

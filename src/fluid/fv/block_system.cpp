@@ -1,0 +1,160 @@
+// Block-sparse systems: ILU(0) and GMRES (Saad, Iterative Methods for Sparse Linear Systems, 6.5 and 10.3).
+#include "fluid/fv/block_system.hpp"
+
+#include <Eigen/LU>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace bfsi::fluid::fv {
+
+BlockSystem::BlockSystem(const std::vector<std::vector<int>>& neighbours) {
+  row_start_.assign(1, 0);
+  for (std::size_t i = 0; i < neighbours.size(); ++i) {
+    std::vector<int> cols = neighbours[i];
+    cols.push_back(static_cast<int>(i));
+    std::sort(cols.begin(), cols.end());
+    cols.erase(std::unique(cols.begin(), cols.end()), cols.end());
+    for (int c : cols) {
+      if (c == static_cast<int>(i)) diag_.push_back(static_cast<int>(column_.size()));
+      column_.push_back(c);
+    }
+    row_start_.push_back(static_cast<int>(column_.size()));
+  }
+  blocks_.assign(column_.size(), Block::Zero());
+}
+
+void BlockSystem::set_zero() { std::fill(blocks_.begin(), blocks_.end(), Block::Zero()); }
+
+Block& BlockSystem::block(int i, int j) {
+  const auto first = column_.begin() + row_start_[static_cast<std::size_t>(i)];
+  const auto last = column_.begin() + row_start_[static_cast<std::size_t>(i) + 1];
+  const auto it = std::lower_bound(first, last, j);
+  BFSI_REQUIRE(it != last && *it == j, core::LogicError(fmt::format("block ({}, {}) is not in the pattern", i, j)));
+  return blocks_[static_cast<std::size_t>(it - column_.begin())];
+}
+
+void BlockSystem::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+  const int n = n_rows();
+  y.resize(x.size());
+  for (int i = 0; i < n; ++i) {
+    Eigen::Matrix<double, kNumVars, 1> sum = Eigen::Matrix<double, kNumVars, 1>::Zero();
+    for (int k = row_start_[static_cast<std::size_t>(i)]; k < row_start_[static_cast<std::size_t>(i) + 1]; ++k) {
+      sum.noalias() += blocks_[static_cast<std::size_t>(k)] *
+                       x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+    }
+    y.segment<kNumVars>(kNumVars * i) = sum;
+  }
+}
+
+void BlockSystem::factorize() {
+  lu_ = blocks_;
+  const int n = n_rows();
+  inverse_diag_.assign(static_cast<std::size_t>(n), Block::Identity());
+  for (int i = 0; i < n; ++i) {
+    const int first = row_start_[static_cast<std::size_t>(i)], last = row_start_[static_cast<std::size_t>(i) + 1];
+    for (int kk = first; kk < last; ++kk) {
+      const int k = column_[static_cast<std::size_t>(kk)];
+      if (k >= i) break;
+      // L_ik = A_ik U_kk^-1; then A_ij -= L_ik U_kj for the j > k of row i that row k also has.
+      lu_[static_cast<std::size_t>(kk)] = lu_[static_cast<std::size_t>(kk)] * inverse_diag_[static_cast<std::size_t>(k)];
+      const Block lik = lu_[static_cast<std::size_t>(kk)];
+      int kj = diag_[static_cast<std::size_t>(k)] + 1;
+      const int kend = row_start_[static_cast<std::size_t>(k) + 1];
+      for (int jj = kk + 1; jj < last && kj < kend; ++jj) {
+        const int j = column_[static_cast<std::size_t>(jj)];
+        while (kj < kend && column_[static_cast<std::size_t>(kj)] < j) ++kj;
+        if (kj < kend && column_[static_cast<std::size_t>(kj)] == j) {
+          lu_[static_cast<std::size_t>(jj)].noalias() -= lik * lu_[static_cast<std::size_t>(kj)];
+        }
+      }
+    }
+    inverse_diag_[static_cast<std::size_t>(i)] = lu_[static_cast<std::size_t>(diag_[static_cast<std::size_t>(i)])].inverse();
+  }
+}
+
+void BlockSystem::precondition(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+  const int n = n_rows();
+  x = b;
+  for (int i = 0; i < n; ++i) {
+    Eigen::Matrix<double, kNumVars, 1> sum = x.segment<kNumVars>(kNumVars * i);
+    for (int k = row_start_[static_cast<std::size_t>(i)]; k < diag_[static_cast<std::size_t>(i)]; ++k) {
+      sum.noalias() -= lu_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+    }
+    x.segment<kNumVars>(kNumVars * i) = sum;
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    Eigen::Matrix<double, kNumVars, 1> sum = x.segment<kNumVars>(kNumVars * i);
+    for (int k = diag_[static_cast<std::size_t>(i)] + 1; k < row_start_[static_cast<std::size_t>(i) + 1]; ++k) {
+      sum.noalias() -= lu_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+    }
+    x.segment<kNumVars>(kNumVars * i) = inverse_diag_[static_cast<std::size_t>(i)] * sum;
+  }
+}
+
+int BlockSystem::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int max_iterations,
+                       int restart) const {
+  const Eigen::Index size = b.size();
+  x = Eigen::VectorXd::Zero(size);
+  const double b_norm = b.norm();
+  if (b_norm == 0.0) return 0;
+  const int m = std::max(1, restart);
+  std::vector<Eigen::VectorXd> v(static_cast<std::size_t>(m) + 1), z(static_cast<std::size_t>(m));
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m + 1, m);
+  Eigen::VectorXd cs(m), sn(m), g(m + 1);
+  Eigen::VectorXd r(size), w(size);
+  int total = 0;
+  while (total < max_iterations) {
+    multiply(x, r);
+    r = b - r;
+    double beta = r.norm();
+    if (beta <= tolerance * b_norm) break;
+    v[0] = r / beta;
+    g.setZero();
+    g[0] = beta;
+    h.setZero();
+    int j = 0;
+    for (; j < m && total < max_iterations; ++j, ++total) {
+      precondition(v[static_cast<std::size_t>(j)], z[static_cast<std::size_t>(j)]);
+      multiply(z[static_cast<std::size_t>(j)], w);
+      for (int i = 0; i <= j; ++i) {  // modified Gram-Schmidt
+        h(i, j) = w.dot(v[static_cast<std::size_t>(i)]);
+        w -= h(i, j) * v[static_cast<std::size_t>(i)];
+      }
+      h(j + 1, j) = w.norm();
+      if (h(j + 1, j) > 0.0) v[static_cast<std::size_t>(j) + 1] = w / h(j + 1, j);
+      for (int i = 0; i < j; ++i) {  // Givens rotations
+        const double t = cs[i] * h(i, j) + sn[i] * h(i + 1, j);
+        h(i + 1, j) = -sn[i] * h(i, j) + cs[i] * h(i + 1, j);
+        h(i, j) = t;
+      }
+      const double denom = std::hypot(h(j, j), h(j + 1, j));
+      cs[j] = denom > 0.0 ? h(j, j) / denom : 1.0;
+      sn[j] = denom > 0.0 ? h(j + 1, j) / denom : 0.0;
+      h(j, j) = denom;
+      h(j + 1, j) = 0.0;
+      g[j + 1] = -sn[j] * g[j];
+      g[j] = cs[j] * g[j];
+      if (std::abs(g[j + 1]) <= tolerance * b_norm || h(j, j) == 0.0) {
+        ++j;
+        ++total;
+        break;
+      }
+    }
+    // x += Z y with H y = g (upper triangular).
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(j);
+    for (int i = j - 1; i >= 0; --i) {
+      double s = g[i];
+      for (int k = i + 1; k < j; ++k) s -= h(i, k) * y[k];
+      y[i] = h(i, i) != 0.0 ? s / h(i, i) : 0.0;
+    }
+    for (int i = 0; i < j; ++i) x += y[i] * z[static_cast<std::size_t>(i)];
+    if (std::abs(g[j]) <= tolerance * b_norm) break;
+  }
+  return total;
+}
+
+}  // namespace bfsi::fluid::fv
