@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds bfsi (release) and runs the main job on its default case.
+# Installs the dependencies, builds bfsi (release) and runs the main job on its default case: the
+# paper's capsule without and with its strip, and the paper's 2^3 strip DOE campaign, with the
+# quasi-steady fluid model. Results and reports land in out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${BFSI_JOBS:-$(nproc)}"
@@ -10,5 +12,12 @@ cmake --build --preset release -j "$jobs" --target bfsi
 bfsi=build/release/src/cli/bfsi
 
 "$bfsi" --version
-"$bfsi" check cases/example.toml
-"$bfsi" doc case
+"$bfsi" run cases/capsule/body_alone.toml
+"$bfsi" run cases/capsule/with_strip.toml
+"$bfsi" doe run cases/capsule/doe_strip.toml
+
+echo
+echo "Reports:"
+echo "  out/body_alone/report.md   the body alone diverges (the paper's Fig. 15)"
+echo "  out/with_strip/report.md   with the strip: bounded oscillation (Figs. 15-16)"
+echo "  out/doe_strip/report.md    the 2^3 strip DOE: effects, ANOVA, Pareto, model checks (Section 5)"

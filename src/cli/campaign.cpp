@@ -26,29 +26,11 @@ struct FactorKey {
 std::vector<FactorKey> factors_of(const io::Case& campaign, const io::Schema& case_schema) {
   std::vector<FactorKey> factors;
   for (const auto& table : campaign.tables("campaign.factor")) {
-    FactorKey f;
-    f.factor.name = table.string("name");
-    f.factor.unit = table.string("unit");
-    f.key = table.string("key");
+    FactorKey f{doe::factor_from_table(table), table.string("key")};
     if (case_schema.find(f.key) == nullptr) throw core::InputError(table.describe("key", "not a key of a case file"));
-    f.factor.levels = table.reals("levels");
-    if (table.is_set("low") != table.is_set("high")) {
-      throw core::InputError(table.describe("low", "give both low and high, or levels"));
-    }
-    if (table.is_set("low")) {
-      f.factor.low = table.real("low");
-      f.factor.high = table.real("high");
-      if (!(f.factor.high > f.factor.low)) throw core::InputError(table.describe("high", "must be above low"));
-    } else if (f.factor.levels.size() >= 2) {
-      f.factor.low = *std::min_element(f.factor.levels.begin(), f.factor.levels.end());
-      f.factor.high = *std::max_element(f.factor.levels.begin(), f.factor.levels.end());
-    } else {
-      throw core::InputError(table.describe("name", "needs low and high, or at least two levels"));
-    }
-    f.factor.coding = doe::parse_coding(table.string("coding"));
+    if (!f.factor.has_range()) throw core::InputError(table.describe("name", "needs low and high, or levels"));
     factors.push_back(std::move(f));
   }
-  if (factors.empty()) throw core::InputError(campaign.source() + ": a campaign needs [[campaign.factor]] tables");
   return factors;
 }
 
@@ -86,14 +68,8 @@ io::Schema campaign_schema() {
   schema.add_strings("campaign.responses", {"theta_max_deg"}).min_size(1).doc("summary.json responses analysed");
   schema.add_string("campaign.model", "2fi").doc("Model fitted to each response (linear, 2fi, quadratic, full, terms)");
   schema.add_bool("campaign.nominal", true).doc("One more run at the centre of the factor ranges, checked against the model");
-  io::Schema factor;
-  factor.add_string("name", "").required().doc("Factor name in the design and the analysis (e.g. L)");
+  io::Schema factor = doe::factor_schema();
   factor.add_string("key", "").required().doc("Case key the factor sets (e.g. strip.length)");
-  factor.add_string("unit", "").doc("Unit of the factor");
-  factor.add_real("low", 0.0).doc("Natural value at coded -1");
-  factor.add_real("high", 1.0).doc("Natural value at coded +1");
-  factor.add_reals("levels", {}).doc("Explicit levels (mixed-level and Taguchi designs)");
-  factor.add_string("coding", "linear").choices({"linear", "log"}).doc("Coding of the factor");
   schema.add_table_array("campaign.factor", factor).min_size(1).doc("The factors");
   io::Schema check;
   check.add_reals("values", {}).min_size(1).doc("Natural value of each factor, in the order of the factors");

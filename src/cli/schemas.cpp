@@ -7,18 +7,22 @@
 #include "core/strings.hpp"
 #include "cli/campaign.hpp"
 #include "cli/study.hpp"
+#include "doe/factor.hpp"
+#include "doe/surrogate.hpp"
 #include "sim/case_schema.hpp"
 
 #include <toml++/toml.h>
 
 namespace bfsi::cli {
 
-std::vector<std::string> file_kinds() { return {"case", "study", "campaign"}; }
+std::vector<std::string> file_kinds() { return {"case", "study", "campaign", "surrogate", "factor"}; }
 
 io::Schema schema_for(const std::string& kind) {
   if (kind == "case") return sim::case_schema();
   if (kind == "study") return study_schema();
   if (kind == "campaign") return campaign_schema();
+  if (kind == "factor") return doe::factors_schema();
+  if (kind == "surrogate") return doe::surrogate_schema();
   const auto kinds = file_kinds();
   const auto guess = core::closest_match(kind, kinds);
   throw core::InputError(fmt::format("unknown kind of file '{}'{}", kind,
@@ -49,6 +53,8 @@ io::Case load_any_case(const std::string& file, const std::vector<std::string>& 
 std::string resolved_kind(const io::Case& loaded) {
   if (loaded.schema().has_section("study")) return "study";
   if (loaded.schema().has_section("campaign")) return "campaign";
+  if (loaded.schema().has_section("surrogate")) return "surrogate model";
+  if (loaded.schema().find("factor") != nullptr) return "factor list";
   return "simulation case";
 }
 

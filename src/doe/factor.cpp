@@ -164,7 +164,7 @@ std::vector<Factor> parse_factors(const std::vector<std::string>& specs) {
   return factors;
 }
 
-io::Schema factors_schema() {
+io::Schema factor_schema() {
   io::Schema element;
   element.add_string("name", "").required().doc("Name of the factor: the CSV column that holds it");
   element.add_string("unit", "").doc("Unit of the natural values, for tables and plots");
@@ -172,27 +172,36 @@ io::Schema factors_schema() {
   element.add_real("high", 0.0).doc("Natural value at coded +1");
   element.add_reals("levels", {}).doc("Explicit natural levels (mixed-level and Taguchi designs)");
   element.add_string("coding", "linear").choices({"linear", "log"}).doc("Map between natural and coded values");
+  return element;
+}
+
+io::Schema factors_schema() {
   io::Schema schema;
   schema.section("factor", "The factors of an experiment, one [[factor]] table each.");
-  schema.add_table_array("factor", std::move(element)).min_size(1).doc("One factor");
+  schema.add_table_array("factor", factor_schema()).min_size(1).doc("One factor");
   return schema;
+}
+
+Factor factor_from_table(const io::Case& table) {
+  Factor factor;
+  factor.name = table.string("name");
+  factor.unit = table.string("unit");
+  factor.levels = table.reals("levels");
+  factor.coding = parse_coding(table.string("coding"));
+  if (table.is_set("low") || table.is_set("high")) {
+    factor.low = table.real("low");
+    factor.high = table.real("high");
+  }
+  const std::string where = table.describe("name", "");
+  check_factor(factor, where.substr(0, where.size() > 2 ? where.size() - 2 : where.size()));
+  return factor;
 }
 
 std::vector<Factor> factors_from_case(const io::Case& loaded) {
   std::vector<Factor> factors;
   std::set<std::string> names;
   for (const auto& table : loaded.tables("factor")) {
-    Factor factor;
-    factor.name = table.string("name");
-    factor.unit = table.string("unit");
-    factor.levels = table.reals("levels");
-    factor.coding = parse_coding(table.string("coding"));
-    if (table.is_set("low") || table.is_set("high")) {
-      factor.low = table.real("low");
-      factor.high = table.real("high");
-    }
-    const std::string where = table.describe("name", "");
-    check_factor(factor, where.substr(0, where.size() > 2 ? where.size() - 2 : where.size()));
+    Factor factor = factor_from_table(table);
     if (!names.insert(factor.name).second) {
       throw core::InputError(table.describe("name", "this factor is given twice"));
     }

@@ -53,6 +53,10 @@ std::vector<Factor> parse_factors(const std::vector<std::string>& specs);
 
 /// The schema of a factors file: [[factor]] tables with name, unit, low, high, levels, coding.
 io::Schema factors_schema();
+/// The keys of one [[factor]] table (name, unit, low, high, levels, coding), for files that embed factors.
+io::Schema factor_schema();
+/// One factor from a table validated by factor_schema() (or a schema extending it).
+Factor factor_from_table(const io::Case& table);
 
 /// Reads the [[factor]] tables of a TOML file (validated by factors_schema()).
 std::vector<Factor> load_factors(const std::filesystem::path& file);

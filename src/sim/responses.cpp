@@ -26,13 +26,14 @@ Oscillation analyse_oscillation(const std::vector<double>& t, const std::vector<
   const auto first = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), t_start) - t.begin());
   if (t.size() < first + 3) return result;
 
-  std::vector<double> peak_times, peaks, valleys;
+  std::vector<double> peak_times, peaks, valleys, extremum_times;
   for (std::size_t i = std::max<std::size_t>(first, 1); i + 1 < y.size(); ++i) {
     const bool is_max = y[i] > y[i - 1] && y[i] >= y[i + 1];
     const bool is_min = y[i] < y[i - 1] && y[i] <= y[i + 1];
     if (!is_max && !is_min) continue;
     const auto [offset, value] = parabola_vertex(y[i - 1], y[i], y[i + 1]);
     const double step = 0.5 * (t[i + 1] - t[i - 1]);
+    extremum_times.push_back(t[i] + offset * step);
     if (is_max) {
       peak_times.push_back(t[i] + offset * step);
       peaks.push_back(value);
@@ -53,8 +54,10 @@ Oscillation analyse_oscillation(const std::vector<double>& t, const std::vector<
     valley_mean /= static_cast<double>(valleys.size());
     result.amplitude = 0.5 * (peak_mean - valley_mean);
   }
-  if (peak_times.size() >= 2) {
-    result.frequency = static_cast<double>(peak_times.size() - 1) / (peak_times.back() - peak_times.front());
+  // Successive extrema are half a period apart: a maximum and a minimum already give a frequency.
+  if (extremum_times.size() >= 2) {
+    result.frequency = static_cast<double>(extremum_times.size() - 1) /
+                       (2.0 * (extremum_times.back() - extremum_times.front()));
   }
   return result;
 }

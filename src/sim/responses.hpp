@@ -9,7 +9,7 @@ namespace bfsi::sim {
 struct Oscillation {
   double max_abs = 0.0;     ///< largest |y| over the whole run
   double amplitude = 0.0;   ///< half the mean peak-to-valley swing over the analysed window
-  double frequency = 0.0;   ///< 1 / mean interval between successive maxima (Hz); 0 if fewer than 2
+  double frequency = 0.0;   ///< 1 / (2 x mean interval between successive extrema) (Hz); 0 if fewer than 2
   double mean = 0.0;        ///< mean of y over the analysed window (trapezoidal)
   int n_peaks = 0;          ///< maxima found in the window
 };

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -26,7 +27,8 @@ std::filesystem::path scratch() {
 }
 
 Result run(const std::string& arguments) {
-  const auto err_file = scratch() / "stderr.txt";
+  // One file per process: ctest runs the tests of this executable in parallel.
+  const auto err_file = scratch() / ("stderr_" + std::to_string(getpid()) + ".txt");
   const std::string command = std::string(BFSI_EXECUTABLE) + " " + arguments + " 2>" + err_file.string();
   Result result;
   FILE* pipe = popen(command.c_str(), "r");
@@ -127,6 +129,18 @@ TEST(Cli, MalformedCorpusNeverCrashes) {
     SCOPED_TRACE(name);
     expect_input_error("check " + write(name, content));
   }
+}
+
+TEST(Cli, EveryShippedInputFileIsValid) {
+  // Cases, studies and campaigns in cases/ must pass `bfsi check` (they are what users copy).
+  int checked = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(std::string(BFSI_SOURCE_DIR) + "/cases")) {
+    if (entry.path().extension() != ".toml") continue;
+    const Result r = run("check " + entry.path().string());
+    EXPECT_EQ(r.code, 0) << entry.path() << "\n" << r.err;
+    ++checked;
+  }
+  EXPECT_GT(checked, 3);
 }
 
 TEST(Cli, GeneratedReferenceIsUpToDate) {
