@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/error.hpp"
 
@@ -125,6 +126,10 @@ void ModalStrip::solve(double dt, const StripLoads& loads, const BaseMotion& bas
       end = exact_step(exact_step_coefficients(k, c, dt), start, accepted_.q[i], trial_.q[i], k, c);
       // The acceleration of the equation at t_{n+1} itself (Omega at t_{n+1}).
       end.a = trial_.q[i] - c * end.v - (modes_.omega[i] * modes_.omega[i] - trial_.omega_sq) * end.x;
+    } else if (dt < kVanishingStep * 2.0 * std::numbers::pi / modes_.omega[0]) {
+      // The start of a motion: eta and eta' stay, eta'' becomes consistent with the new loads.
+      end = ModalValue{start.x, start.v,
+                       trial_.q[i] - c * start.v - (modes_.omega[i] * modes_.omega[i] - trial_.omega_sq) * start.x};
     } else {
       end = generalized_alpha_step(alpha_, start, accepted_.q[i], trial_.q[i], k, c, dt);
     }

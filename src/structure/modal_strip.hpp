@@ -25,6 +25,11 @@ struct ModalOptions {
 /// its mean for Omega linear in time; everything else is linear, and the exact integrator is exact.
 class ModalStrip final : public StripModel {
 public:
+  /// With generalized-alpha or Newmark, a solve() with dt below this fraction of the first period
+  /// starts a motion: eta and eta' stay and eta'' becomes consistent with the new loads and base
+  /// motion (the exact integrator does so by itself).
+  static constexpr double kVanishingStep = 1e-6;
+
   ModalStrip(ModeSet modes, ModalOptions options);
 
   std::string name() const override;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -90,19 +91,21 @@ NonlinearStrip::NonlinearStrip(const StripConfig& config) : config_(config) {
   for (double m : rotary_diagonal_) rotary_inertia_ += m;
   for (double m : rotary_off_) rotary_inertia_ += 2.0 * m;
 
+  // auto: Newmark, the trapezoidal rule of FlyingBody's body equations. Paired with that body,
+  // generalized-alpha strips went unstable (the body's angular acceleration flipped sign each step).
+  if (config_.integrator == StripIntegrator::automatic) config_.integrator = StripIntegrator::newmark;
   if (config_.integrator == StripIntegrator::newmark) {
     alpha_ = GeneralizedAlpha::newmark();
   } else {
     alpha_ = GeneralizedAlpha::from_rho_infinity(config_.rho_infinity);
   }
+  StripConfig first = config_;
+  first.model = StripModelKind::fe_modal;
+  first.n_modes = 1;
+  const double omega1 = fe_modes(first).omega[0];
+  first_period_ = 2.0 * std::numbers::pi / omega1;
   const double zeta = config_.damping_ratio(0);
-  if (zeta > 0.0) {
-    StripConfig first = config_;
-    first.model = StripModelKind::fe_modal;
-    first.n_modes = 1;
-    const double omega1 = fe_modes(first).omega[0];
-    retardation_time_ = 2.0 * zeta / omega1;
-  }
+  if (zeta > 0.0) retardation_time_ = 2.0 * zeta / omega1;
 
   const int n_free = 3 * n_elements_;
   accepted_.d = Vector::Zero(n_free);
@@ -294,6 +297,32 @@ void NonlinearStrip::solve(double dt, const StripLoads& loads, const BaseMotion&
   BFSI_REQUIRE(dt > 0.0 && std::isfinite(dt), core::LogicError(fmt::format("NonlinearStrip::solve: dt = {}", dt)));
   check_loads(loads);
   const State& start = accepted_;
+  if (dt < kVanishingStep * first_period_) {
+    // The start of a motion (FlyingBody's first, vanishing step): positions and velocities stay,
+    // the accelerations become consistent with the new loads and base motion, M a = f_ext - f_int
+    // - M (frame terms). Generalized-alpha's own update would leave them off by 1/(1 - alpha_m).
+    const Vector zero = Vector::Zero(start.d.size());
+    Evaluation eval;
+    eval.d = &start.d;
+    eval.v = &start.v;
+    eval.a = &zero;
+    eval.coefficient_a = 1.0;
+    eval.coefficient_v = 0.0;
+    eval.coefficient_d = 0.0;
+    eval.base = base;
+    eval.loads = loads;
+    Vector residual;
+    BandMatrix mass(static_cast<int>(start.d.size()), 5);
+    assemble(eval, residual, &mass);
+    trial_ = start;
+    trial_.a = mass.solve(-residual);
+    trial_.loads = loads;
+    trial_.base = base;
+    trial_.iterations = 1;
+    finish(trial_);
+    has_trial_ = true;
+    return;
+  }
   const GeneralizedAlpha& g = alpha_;
   const double af = g.alpha_f, am = g.alpha_m;
   Evaluation eval;

@@ -28,6 +28,10 @@ namespace bfsi::structure {
 /// rotations. The stiff axial and shear modes are left to the integrator's dissipation (rho_inf < 1).
 class NonlinearStrip final : public StripModel {
 public:
+  /// A solve() with dt below this fraction of the first period starts a motion: positions and
+  /// velocities stay and the accelerations become consistent with the new loads and base motion.
+  static constexpr double kVanishingStep = 1e-6;
+
   explicit NonlinearStrip(const StripConfig& config);
 
   std::string name() const override;
@@ -90,6 +94,7 @@ private:
   int newton(Vector& d, Update update) const;
 
   StripConfig config_;
+  double first_period_ = 0.0;  ///< of the linearised strip (s)
   int n_elements_ = 0;
   double h_ = 0.0;
   std::vector<double> stations_;

@@ -46,7 +46,8 @@ void declare_schema(io::Schema& schema) {
       .doc("Equal segments along the strip: stations for loads and shapes, and FE elements");
   schema.add_string("strip.integrator", "auto")
       .choices({"auto", "exact", "generalized_alpha", "newmark"})
-      .doc("auto: exact for the modal models (loads linear over a step), generalized_alpha for nonlinear");
+      .doc("auto: exact for the modal models (loads linear over a step), newmark for nonlinear (the body's "
+           "trapezoidal rule)");
   schema.add_real("strip.rho_inf", 0.9).range(0.0, 1.0).unit("-").doc("Generalized-alpha spectral radius at high frequency");
   schema.add_real("strip.newton_tolerance", 1e-10)
       .range(1e-15, 1e-2)

@@ -15,7 +15,7 @@ enum class StripModelKind {
 
 /// How a model advances in time (the value of strip.integrator).
 enum class StripIntegrator {
-  automatic,          ///< exact for the modal models, generalized-alpha for the nonlinear one
+  automatic,          ///< exact for the modal models, Newmark for the nonlinear one
   exact,              ///< modal equations integrated exactly for loads linear over a step (Eq. 15)
   generalized_alpha,  ///< Chung-Hulbert generalized-alpha with spectral radius rho_infinity
   newmark             ///< Newmark average acceleration (trapezoidal rule, no numerical damping)
