@@ -161,6 +161,27 @@ TEST(ModalStrip, BaseAccelerationIsAnInertialLoad) {
   EXPECT_NEAR(by_base->root_reaction().force.y(), -by_base->mass() * 9.81, 1e-15);
 }
 
+TEST(ModalStrip, VanishingStepGivesConsistentAccelerations) {
+  // FlyingBody starts a motion with a vanishing step; generalized-alpha then returns the accelerations
+  // of the equations themselves, as the exact integrator does.
+  StripConfig config = testing::flap_config(StripModelKind::modal, 4);
+  auto exact = make_strip_model(config);
+  config.integrator = StripIntegrator::generalized_alpha;
+  auto alpha = make_strip_model(config);
+  StripLoads loads = uniform_load(*exact, 0.0, 0.01);
+  BaseMotion base;
+  base.acceleration = Vector2(0.0, 3.0);
+  base.angular_velocity = 1.0;
+  base.angular_acceleration = 2.0;
+  exact->solve(1e-9, loads, base);
+  alpha->solve(1e-9, loads, base);
+  const Vector& a_exact = dynamic_cast<ModalStrip&>(*exact).modal_acceleration();
+  const Vector& a_alpha = dynamic_cast<ModalStrip&>(*alpha).modal_acceleration();
+  EXPECT_LT((a_exact - a_alpha).norm(), 1e-9 * a_exact.norm());
+  EXPECT_NEAR(exact->root_reaction().force.y(), alpha->root_reaction().force.y(),
+              1e-9 * std::abs(exact->root_reaction().force.y()));
+}
+
 TEST(ModalStrip, EnergyOfFreeVibrationIsConstant) {
   auto strip = make_strip_model(testing::flap_config(StripModelKind::modal, 4));
   auto& modal = dynamic_cast<ModalStrip&>(*strip);

@@ -173,6 +173,23 @@ TEST(NonlinearStrip, ReactionIsMinusTheRateOfMomentum) {
   EXPECT_LT(worst_moment, 1e-3 * scale_moment);
 }
 
+TEST(NonlinearStrip, VanishingStepGivesConsistentAccelerations) {
+  // A vanishing step under a sudden root acceleration leaves the strip in place and gives it the
+  // accelerations of the equations: undeformed, the free nodes feel no elastic force, so only the
+  // root element's share of the mass (consistent mass) follows the root at once, and the reaction is
+  // a small part of -m a0; a normal step follows without a start-up jolt.
+  auto strip = make_strip_model(nonlinear_config(20));
+  BaseMotion base;
+  base.acceleration = Vector2(0.0, 5.0);
+  strip->solve(1e-12, zero_loads(*strip), base);
+  EXPECT_LT(strip->root_reaction().force.y(), 0.0);
+  EXPECT_GT(strip->root_reaction().force.y(), -0.05 * strip->mass() * 5.0);
+  EXPECT_EQ(strip->positions().back(), Vector2(0.04, 0.0));
+  strip->accept();
+  strip->solve(1e-3, zero_loads(*strip), base);
+  EXPECT_LE(dynamic_cast<NonlinearStrip&>(*strip).last_iterations(), 6);
+}
+
 TEST(NonlinearStrip, SteadyRotationPullsOnTheRoot) {
   const StripConfig config = nonlinear_config(20);
   auto strip = make_strip_model(config);
