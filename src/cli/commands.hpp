@@ -19,6 +19,8 @@ struct Globals {
 };
 
 void add_check_command(CLI::App& app, Globals& globals, Action& action);
+void add_mesh_command(CLI::App& app, Globals& globals, Action& action);
+void add_flow_command(CLI::App& app, Globals& globals, Action& action);
 void add_doc_command(CLI::App& app, Globals& globals, Action& action);
 void add_doe_command(CLI::App& app, Globals& globals, Action& action);
 void add_run_command(CLI::App& app, Globals& globals, Action& action);

@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
     cli::Globals globals;
     cli::Action action;
     cli::add_check_command(app, globals, action);
+    cli::add_mesh_command(app, globals, action);
+    cli::add_flow_command(app, globals, action);
     cli::add_doc_command(app, globals, action);
     cli::add_doe_command(app, globals, action);
     cli::add_run_command(app, globals, action);

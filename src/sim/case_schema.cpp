@@ -4,6 +4,8 @@
 #include "body/body_schema.hpp"
 #include "coupling/coupling_schema.hpp"
 #include "fluid/fluid_schema.hpp"
+#include "fluid/fv/settings.hpp"
+#include "mesh/mesh_case.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_capsule.hpp"
 #include "structure/strip_case.hpp"
@@ -24,6 +26,8 @@ io::Schema case_schema() {
   structure::declare_schema(schema);
   body::declare_schema(schema);
   fluid::declare_schema(schema);
+  fluid::fv::declare_schema(schema);
+  mesh::declare_schema(schema);
   coupling::declare_schema(schema);
   declare_capsule_schema(schema);
   return schema;
