@@ -1,3 +1,6 @@
 bfsi_add_test(test_cli SOURCES test_cli.cpp DEPS bfsi_core LABELS unit)
 target_compile_definitions(test_cli PRIVATE BFSI_EXECUTABLE="$<TARGET_FILE:bfsi>")
 add_dependencies(test_cli bfsi)
+bfsi_add_test(test_campaign SOURCES test_campaign.cpp DEPS bfsi_io LABELS unit)
+target_compile_definitions(test_campaign PRIVATE BFSI_EXECUTABLE="$<TARGET_FILE:bfsi>")
+add_dependencies(test_campaign bfsi)
