@@ -24,7 +24,7 @@ void add_flow_command(CLI::App& app, Globals& globals, Action& action);
 void add_doc_command(CLI::App& app, Globals& globals, Action& action);
 void add_doe_command(CLI::App& app, Globals& globals, Action& action);
 void add_run_command(CLI::App& app, Globals& globals, Action& action);
-void add_modes_command(CLI::App& app, Globals& globals, Action& action);
 void add_study_command(CLI::App& app, Globals& globals, Action& action);
+void add_modes_command(CLI::App& app, Globals& globals, Action& action);
 
 }  // namespace bfsi::cli

@@ -46,8 +46,8 @@ int main(int argc, char** argv) {
     cli::add_doc_command(app, globals, action);
     cli::add_doe_command(app, globals, action);
     cli::add_run_command(app, globals, action);
-    cli::add_modes_command(app, globals, action);
     cli::add_study_command(app, globals, action);
+    cli::add_modes_command(app, globals, action);
 
     try {
       app.parse(argc, argv);
