@@ -63,7 +63,6 @@ CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string>
   for (std::size_t i = 0; i < columns_.size(); ++i) out_ << (i ? "," : "") << csv_field(columns_[i]);
   out_ << '\n';
   out_.flush();
-  last_flush_ = std::chrono::steady_clock::now();
 }
 
 void CsvWriter::row(const std::vector<double>& values) {
@@ -73,11 +72,7 @@ void CsvWriter::row(const std::vector<double>& values) {
   }
   for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << core::format_number(values[i]);
   out_ << '\n';
-  const auto now = std::chrono::steady_clock::now();
-  if (now - last_flush_ > std::chrono::seconds(1)) {
-    out_.flush();
-    last_flush_ = now;
-  }
+  out_.flush();
 }
 
 // ---- CsvTable ----------------------------------------------------------------------------------

@@ -3,7 +3,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -21,9 +20,8 @@ void write_json(const std::filesystem::path& path, const nlohmann::json& documen
 /// Reads a JSON document; throws core::InputError naming the file and the parse error.
 nlohmann::json read_json(const std::filesystem::path& path);
 
-/// Appends rows to a CSV file as a run goes (history.csv). Rows reach the disk at least once a second
-/// and when the writer is destroyed (also while an exception unwinds), so a run that stops early keeps
-/// what it wrote.
+/// Appends rows to a CSV file as a run goes, flushing each row, so that a run that stops early keeps
+/// every row it wrote and a reader can follow it (history.csv).
 class CsvWriter {
 public:
   CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns);
@@ -35,7 +33,6 @@ private:
   std::filesystem::path path_;
   std::vector<std::string> columns_;
   std::ofstream out_;
-  std::chrono::steady_clock::time_point last_flush_;
 };
 
 /// A table read from a CSV file: a header row and cells kept as text, with numeric access.
