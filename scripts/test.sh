@@ -9,14 +9,14 @@ jobs="${BFSI_JOBS:-$(nproc)}"
 bash scripts/install-deps.sh
 
 echo "== release build"
-cmake --preset release
+cmake --preset release -DBFSI_BUILD_TESTS=ON -DBFSI_BUILD_BENCHMARKS=ON
 cmake --build --preset release -j "$jobs"
 echo "== unit and verification tests (release)"
 ctest --preset release -j "$jobs"
 
 if [ "${1:-}" != "--no-sanitize" ]; then
   echo "== sanitizer build (debug, ASan + UBSan)"
-  cmake --preset debug
+  cmake --preset debug -DBFSI_BUILD_TESTS=ON
   cmake --build --preset debug -j "$jobs"
   echo "== unit tests under the sanitizers"
   ctest --preset debug -j "$jobs"
