@@ -55,11 +55,16 @@ std::string csv_field(const std::string& text) {
 }
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns)
+    : CsvWriter(path, std::move(columns), false) {}
+
+CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, bool append)
     : path_(path), columns_(std::move(columns)) {
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
-  out_.open(path, std::ios::trunc);
+  const bool continued = append && std::filesystem::exists(path, ec) && std::filesystem::file_size(path, ec) > 0;
+  out_.open(path, continued ? std::ios::app : std::ios::trunc);
   if (!out_) throw core::RuntimeError(fmt::format("{}: cannot be written", path.string()));
+  if (continued) return;
   for (std::size_t i = 0; i < columns_.size(); ++i) out_ << (i ? "," : "") << csv_field(columns_[i]);
   out_ << '\n';
   out_.flush();

@@ -25,6 +25,9 @@ nlohmann::json read_json(const std::filesystem::path& path);
 class CsvWriter {
 public:
   CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns);
+  /// With `append`, rows go after the existing ones of a non-empty file (a continued run) and no header
+  /// is written again.
+  CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns, bool append);
   void row(const std::vector<double>& values);
   std::size_t n_columns() const { return columns_.size(); }
   const std::filesystem::path& path() const { return path_; }

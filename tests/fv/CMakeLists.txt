@@ -1,5 +1,5 @@
 bfsi_add_test(test_fv_kernels
-  SOURCES test_flux.cpp test_boundary.cpp test_solver.cpp
+  SOURCES test_flux.cpp test_boundary.cpp test_solver.cpp test_structure.cpp
   DEPS bfsi_fluid
   LABELS unit)
 bfsi_add_test(test_fv_verification

@@ -85,8 +85,14 @@ State roe_flux(const Primitive& left, const Primitive& right, const Vector3& n, 
   const double c2 = a.c * a.c;
 
   // Wave strengths and right eigenvectors (acoustic waves 1 and 4, entropy and shear waves 2-3).
-  const double s1 = l1 * (dp - a.rho * a.c * dvn) / (2.0 * c2);
-  const double s4 = l4 * (dp + a.rho * a.c * dvn) / (2.0 * c2);
+  // Rieper's fix: z dvn in the acoustic strengths, z = min(1, max(M_left, M_right)) (1 without the fix).
+  double z = 1.0;
+  if (options.low_mach_fix) {
+    const double ml = velocity(left).norm() / sound_speed(left, gas), mr = velocity(right).norm() / sound_speed(right, gas);
+    z = std::min(1.0, std::max(ml, mr));
+  }
+  const double s1 = l1 * (dp - a.rho * a.c * z * dvn) / (2.0 * c2);
+  const double s4 = l4 * (dp + a.rho * a.c * z * dvn) / (2.0 * c2);
   const double s2 = l2 * (drho - dp / c2);
   const double s3 = l2 * a.rho;
   State diss;

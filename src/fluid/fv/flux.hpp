@@ -17,6 +17,9 @@ FluxScheme parse_flux_scheme(const std::string& name);
 struct FluxOptions {
   double entropy_fix = 0.1;   ///< Roe: Harten's delta of the acoustic waves / Roe-averaged sound speed
   double entropy_fix_linear = 0.05;  ///< Roe: the same for the entropy and shear waves (0: exact contacts)
+  /// Roe: Rieper's low-Mach fix (J. Comput. Phys. 230, 2011): the normal-velocity jump in the acoustic wave
+  /// strengths is scaled by z = min(1, M_local), so that the pressure fluctuations scale with M^2.
+  bool low_mach_fix = false;
   double mach_ref = 0.3;      ///< AUSM+-up: reference (free-stream) Mach number of the low-speed scaling
 };
 
@@ -27,7 +30,7 @@ struct FluxOptions {
 State euler_flux(const Primitive& w, const Vector3& n, double grid_speed, const IdealGas& gas);
 
 /// Roe's approximate Riemann solver with Harten's entropy fix on the acoustic waves (Blazek, Computational Fluid
-/// Dynamics, 2nd ed., Sec. 4.3.3).
+/// Dynamics, 2nd ed., Sec. 4.3.3), optionally with Rieper's low-Mach fix (FluxOptions::low_mach_fix).
 State roe_flux(const Primitive& left, const Primitive& right, const Vector3& n, double grid_speed,
                const IdealGas& gas, const FluxOptions& options);
 

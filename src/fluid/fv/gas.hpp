@@ -25,7 +25,7 @@ struct IdealGas {
   double mu_ref = 1.716e-5;       ///< Pa s at t_ref
   double t_ref = 273.15;          ///< K
   double sutherland = 110.4;      ///< K
-  bool constant_viscosity = false;  ///< mu = mu_ref everywhere (manufactured solutions)
+  bool constant_viscosity = false;  ///< mu = mu_ref everywhere (manufactured solutions, incompressible benchmarks)
 
   double cp() const { return gamma * gas_constant / (gamma - 1.0); }
 };

@@ -90,6 +90,8 @@ void declare_schema(io::Schema& schema) {
   schema.add_string("fluid.fv.limiter", "venkatakrishnan")
       .choices({"none", "barth_jespersen", "venkatakrishnan"}).doc("Slope limiter of the reconstruction");
   schema.add_real("fluid.fv.venkatakrishnan_k", 5.0).positive().unit("-").doc("Venkatakrishnan's constant K");
+  schema.add_bool("fluid.fv.low_mach_fix", false)
+      .doc("Roe: Rieper's low-Mach fix (acoustic velocity jump scaled by min(1, M)); for flows below M ~ 0.2");
   schema.add_bool("fluid.fv.viscous", false).doc("Laminar Navier-Stokes (true) or Euler (false)");
   schema.add_integer("fluid.fv.threads", 0).range(0, 1024).doc("OpenMP threads; 0: the default");
 
@@ -100,6 +102,17 @@ void declare_schema(io::Schema& schema) {
   schema.add_real("fluid.fv.gas.mu_ref", 1.716e-5).non_negative().unit("Pa s").doc("Sutherland: viscosity at t_ref");
   schema.add_real("fluid.fv.gas.t_ref", 273.15).positive().unit("K").doc("Sutherland: reference temperature");
   schema.add_real("fluid.fv.gas.sutherland", 110.4).non_negative().unit("K").doc("Sutherland's constant S");
+  schema.add_string("fluid.fv.gas.viscosity_law", "sutherland").choices({"sutherland", "constant"})
+      .doc("sutherland: mu(T) by Sutherland's law; constant: mu = mu_ref everywhere");
+
+  schema.section("fluid.fv.preconditioning",
+                 "Low-Mach preconditioning of the pseudo-time derivative (Weiss-Smith; implicit and dual-time runs).");
+  schema.add_bool("fluid.fv.preconditioning.enabled", false)
+      .doc("Precondition the pseudo-time term (convergence independent of the Mach number below M ~ 0.3)");
+  schema.add_real("fluid.fv.preconditioning.cutoff", 1.0).range(1e-6, 100.0).unit("-")
+      .doc("Reference velocity Ur >= cutoff |u_inf| (regularity at stagnation points)");
+  schema.add_real("fluid.fv.preconditioning.unsteady_length", 0.0).non_negative().unit("m")
+      .doc("Dual time: Ur >= length / (pi dt) (Venkateswaran-Merkle); 0: fluid.fv.loads.reference_length");
 
   schema.section("fluid.fv.freestream", "Free stream: far-field state and reference of the coefficients.");
   schema.add_real("fluid.fv.freestream.mach", 0.5).range(0.0, 10.0).unit("-").doc("Mach number");
@@ -114,7 +127,8 @@ void declare_schema(io::Schema& schema) {
 
   schema.section("fluid.fv.time", "Time integration and convergence.");
   schema.add_string("fluid.fv.time.scheme", "implicit").choices({"rk3", "implicit", "bdf2"})
-      .doc("rk3: explicit SSP-RK3; implicit: backward Euler + LU-SGS (steady); bdf2: dual time stepping");
+      .doc("rk3: explicit SSP-RK3; implicit: backward Euler in pseudo time (steady); bdf2: dual time stepping (the "
+           "pseudo-time steps use linear_solver)");
   schema.add_real("fluid.fv.time.cfl", 5.0).positive().unit("-").doc("CFL number (start of the ramp if implicit)");
   schema.add_real("fluid.fv.time.cfl_max", 1000.0).positive().unit("-").doc("Implicit: largest CFL number");
   schema.add_real("fluid.fv.time.cfl_growth", 1.2).range(1.0, 10.0).unit("-").doc("Implicit: CFL factor per iteration");
@@ -151,6 +165,8 @@ void declare_schema(io::Schema& schema) {
   schema.add_integer("fluid.fv.output.monitor_interval", 10).range(1, 1000000).doc("Iterations between log lines");
   schema.add_integer("fluid.fv.output.field_interval", 0).range(0, 1000000)
       .doc("Unsteady: physical steps between VTU fields (0: only the last)");
+  schema.add_integer("fluid.fv.output.checkpoint_interval", 0).range(0, 100000000)
+      .doc("Unsteady: physical steps between checkpoints (checkpoint.bin; 0: only at the end)");
 
   io::Schema boundary;
   boundary.add_string("patch", "").required().doc("Mesh patch name");
@@ -174,6 +190,7 @@ Settings settings_from_case(const io::Case& config) {
   s.flux_options.entropy_fix = config.real("fluid.fv.entropy_fix");
   s.flux_options.entropy_fix_linear = config.real("fluid.fv.entropy_fix_linear");
   s.flux_options.mach_ref = config.real("fluid.fv.mach_ref");
+  s.flux_options.low_mach_fix = config.boolean("fluid.fv.low_mach_fix");
   s.order = static_cast<int>(config.integer("fluid.fv.order"));
   s.limiter = parse_limiter(config.string("fluid.fv.limiter"));
   s.venkatakrishnan_k = config.real("fluid.fv.venkatakrishnan_k");
@@ -185,6 +202,10 @@ Settings settings_from_case(const io::Case& config) {
   s.gas.mu_ref = config.real("fluid.fv.gas.mu_ref");
   s.gas.t_ref = config.real("fluid.fv.gas.t_ref");
   s.gas.sutherland = config.real("fluid.fv.gas.sutherland");
+  s.gas.constant_viscosity = config.string("fluid.fv.gas.viscosity_law") == "constant";
+  s.preconditioning.enabled = config.boolean("fluid.fv.preconditioning.enabled");
+  s.preconditioning.cutoff = config.real("fluid.fv.preconditioning.cutoff");
+  s.preconditioning.unsteady_length = config.real("fluid.fv.preconditioning.unsteady_length");
   s.freestream.mach = config.real("fluid.fv.freestream.mach");
   s.freestream.alpha_deg = config.real("fluid.fv.freestream.alpha");
   s.freestream.beta_deg = config.real("fluid.fv.freestream.beta");
@@ -215,6 +236,14 @@ Settings settings_from_case(const io::Case& config) {
   }
   if (s.steps == 0 && s.scheme == TimeScheme::bdf2) {
     throw core::InputError(config.describe("fluid.fv.time.steps", "scheme 'bdf2' needs steps > 0 and time_step"));
+  }
+  if (s.preconditioning.enabled && s.linear_solver == LinearSolver::lusgs) {
+    throw core::InputError(config.describe("fluid.fv.preconditioning.enabled",
+                                           "lusgs has no preconditioned form; use linear_solver = gmres or newton_krylov"));
+  }
+  if (s.preconditioning.enabled && s.scheme == TimeScheme::explicit_rk3) {
+    throw core::InputError(config.describe("fluid.fv.preconditioning.enabled",
+                                           "preconditioning is for the implicit schemes (implicit, bdf2), not rk3"));
   }
   s.load_patches = config.strings("fluid.fv.loads.patches");
   s.farfield_vortex = config.boolean("fluid.fv.freestream.vortex_correction");

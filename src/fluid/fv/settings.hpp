@@ -7,6 +7,7 @@
 #include "fluid/fv/boundary.hpp"
 #include "fluid/fv/flux.hpp"
 #include "fluid/fv/gas.hpp"
+#include "fluid/fv/preconditioning.hpp"
 #include "fluid/fv/reconstruction.hpp"
 #include "io/schema.hpp"
 
@@ -74,6 +75,8 @@ struct Settings {
   bool slip_wall_gradient_without_ghost = false;
   FreeStream freestream;
   std::vector<BoundarySpec> boundaries;
+  /// Low-Mach preconditioning of the pseudo-time derivative (implicit steady and dual-time runs).
+  PreconditioningOptions preconditioning;
 
   TimeScheme scheme = TimeScheme::implicit;
   double cfl = 5.0;               ///< starting CFL number (pseudo-time for implicit schemes)

@@ -5,6 +5,15 @@ list(APPEND BFSI_FLUID_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/boundary.cpp
   ${CMAKE_CURRENT_LIST_DIR}/settings.cpp
   ${CMAKE_CURRENT_LIST_DIR}/solver.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/flow_state.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/boundary_conditions.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/gradients.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/spatial_residual.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/pseudo_time.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/pseudo_time_solver.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/discretisation.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/time_integrators.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/loads.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtu.cpp
   ${CMAKE_CURRENT_LIST_DIR}/block_system.cpp
   ${CMAKE_CURRENT_LIST_DIR}/exact_riemann.cpp)

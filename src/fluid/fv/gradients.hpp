@@ -1,0 +1,83 @@
+// Cell gradients of the primitive variables by weighted least squares, and their slope limiters.
+#pragma once
+
+#include <vector>
+
+#include "fluid/fv/boundary_conditions.hpp"
+#include "fluid/fv/flow_state.hpp"
+
+namespace bfsi::fluid::fv {
+
+/// Gradients of n_vars variables: component j of variable k of cell c at [(3 k + j) n_cells + c].
+class GradientField {
+public:
+  GradientField() = default;
+  GradientField(Index n_cells, int n_vars)
+      : n_cells_(n_cells), n_vars_(n_vars), data_(3 * static_cast<std::size_t>(n_vars) * static_cast<std::size_t>(n_cells), 0.0) {}
+  Index n_cells() const { return n_cells_; }
+  int n_vars() const { return n_vars_; }
+  double operator()(int k, int j, Index c) const { return data_[index(k, j, c)]; }
+  double& operator()(int k, int j, Index c) { return data_[index(k, j, c)]; }
+  Vector3 of(int k, Index c) const { return Vector3((*this)(k, 0, c), (*this)(k, 1, c), (*this)(k, 2, c)); }
+
+private:
+  std::size_t index(int k, int j, Index c) const {
+    return (static_cast<std::size_t>(k) * 3 + static_cast<std::size_t>(j)) * static_cast<std::size_t>(n_cells_) +
+           static_cast<std::size_t>(c);
+  }
+  Index n_cells_ = 0;
+  int n_vars_ = 0;
+  std::vector<double> data_;
+};
+
+/// Weighted least squares on the face neighbours (weights 1/|d|^2): grad = M^-1 sum w d dW with
+/// M = sum w d d^T; boundary faces take part with their ghost state at BoundaryTable::ghost_point.
+/// In 2D the z row of M is the identity so that the z gradient is zero.
+class LeastSquaresGradients {
+public:
+  /// `skip_slip_ghost`: cells whose fit stays well conditioned without their slip-wall faces leave them
+  /// out (a curved slip wall carries a normal pressure gradient that the mirror ghost would cancel).
+  LeastSquaresGradients(const mesh::Mesh& mesh, const BoundaryTable& boundaries, bool skip_slip_ghost);
+
+  /// Gradients of the flow variables of `w` at time t; `grid_speed(f)` gives the ghosts' face speeds.
+  void compute(const PrimitiveValues& w, const BoundaryTable& boundaries, double t, const FaceSpeeds& grid_speed,
+               GradientField& out, int threads) const;
+
+private:
+  bool skips(Index c, Index f, const BoundaryTable& boundaries) const;
+
+  const mesh::Mesh& mesh_;
+  std::vector<Matrix3> inverse_;
+  std::vector<char> skip_slip_;
+};
+
+/// Per-variable slope limiters (Barth-Jespersen or Venkatakrishnan) of the MUSCL reconstruction.
+class SlopeLimiters {
+public:
+  /// `scale[k]`: the free-stream magnitude of primitive variable k that makes Venkatakrishnan's
+  /// eps^2 = (K h / L_ref)^3 scale^2 dimensionally consistent.
+  SlopeLimiters(const mesh::Mesh& mesh, Limiter limiter, double venkatakrishnan_k, double reference_length,
+                const Primitive& scale);
+
+  void compute(const PrimitiveValues& w, const GradientField& grad, const BoundaryTable& boundaries, double t,
+               const FaceSpeeds& grid_speed, PrimitiveValues& phi, int threads) const;
+
+private:
+  const mesh::Mesh& mesh_;
+  Limiter limiter_;
+  Primitive scale_;
+  std::vector<double> eps2_scale_;  ///< (K h / L)^3 per cell
+};
+
+/// The MUSCL value of the flow variables of cell c at x; the cell value where it would be unphysical.
+inline Primitive reconstruct(const PrimitiveValues& w, const GradientField& grad, const PrimitiveValues& phi,
+                             const mesh::Mesh& mesh, Index c, const Vector3& x, int order) {
+  const Primitive wc = w.flow(c);
+  if (order < 2) return wc;
+  const Vector3 dx = x - mesh.cell_centre(c);
+  Primitive out;
+  for (int k = 0; k < kNumVars; ++k) out[k] = wc[k] + phi(k, c) * grad.of(k, c).dot(dx);
+  return physical(out) ? out : wc;
+}
+
+}  // namespace bfsi::fluid::fv

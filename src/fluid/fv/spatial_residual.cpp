@@ -1,0 +1,150 @@
+// The spatial residual: one parallel face loop for the fluxes, one parallel cell loop to gather them
+// (no scatter, so the result does not depend on the number of threads).
+#include "fluid/fv/spatial_residual.hpp"
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace bfsi::fluid::fv {
+
+namespace {
+
+Primitive limiter_scale(const Primitive& freestream, const IdealGas& gas) {
+  const double c = sound_speed(freestream, gas);
+  Primitive s;
+  s << freestream[0], c, c, c, freestream[4];
+  return s;
+}
+
+}  // namespace
+
+SpatialResidual::SpatialResidual(const mesh::Mesh& mesh, const Settings& settings, const BoundaryTable& boundaries,
+                                 const Primitive& freestream, int threads)
+    : mesh_(mesh), settings_(settings), boundaries_(boundaries), freestream_(freestream), threads_(threads),
+      lsq_(mesh, boundaries, settings.slip_wall_gradient_without_ghost),
+      limiters_(mesh, settings.limiter, settings.venkatakrishnan_k, settings.reference_length,
+                limiter_scale(freestream, settings.gas)),
+      grad_(mesh.n_cells(), kNumVars), phi_(mesh.n_cells(), kNumVars),
+      flux_(static_cast<std::size_t>(kNumVars) * static_cast<std::size_t>(mesh.n_faces()), 0.0) {}
+
+Residual SpatialResidual::make_residual(int n_vars) const {
+  Residual r;
+  r.values = ResidualValues(mesh_.n_cells(), n_vars);
+  r.pressure_force.assign(static_cast<std::size_t>(mesh_.n_boundary_faces()), Vector3::Zero());
+  r.viscous_force.assign(static_cast<std::size_t>(mesh_.n_boundary_faces()), Vector3::Zero());
+  return r;
+}
+
+void SpatialResidual::set_source(const std::function<State(const Vector3&)>& source) {
+  source_.assign(static_cast<std::size_t>(mesh_.n_cells()), State::Zero());
+  for (Index c = 0; c < mesh_.n_cells(); ++c) source_[static_cast<std::size_t>(c)] = source(mesh_.cell_centre(c));
+}
+
+void SpatialResidual::set_face_grid_speeds(std::vector<double> speeds) {
+  BFSI_REQUIRE(speeds.empty() || speeds.size() == static_cast<std::size_t>(mesh_.n_faces()),
+               core::LogicError(fmt::format("{} grid speeds for {} faces", speeds.size(), mesh_.n_faces())));
+  grid_speed_ = std::move(speeds);
+}
+
+void SpatialResidual::gradients(const FlowState& state, double t, GradientField& out) const {
+  lsq_.compute(state.primitive(), boundaries_, t, grid_speeds(), out, threads_);
+}
+
+void SpatialResidual::evaluate(const FlowState& state, double t, int order, Residual& out) {
+  const IdealGas& gas = settings_.gas;
+  const PrimitiveValues& w = state.primitive();
+  const FaceSpeeds speeds = grid_speeds();
+  const bool viscous = settings_.viscous;
+  if (order >= 2 || viscous) lsq_.compute(w, boundaries_, t, speeds, grad_, threads_);
+  if (order >= 2) limiters_.compute(w, grad_, boundaries_, t, speeds, phi_, threads_);
+
+  const Index n_interior = mesh_.n_interior_faces();
+  const Index nf = mesh_.n_faces();
+  const auto n_faces = static_cast<std::size_t>(nf);
+
+  // Velocity and temperature gradients of a cell (rows: u, v, w, T), T = p / (rho R).
+  auto cell_gradients = [&](Index c, const Primitive& wc) {
+    Eigen::Matrix<double, 4, 3> g;
+    for (int j = 0; j < 3; ++j) {
+      for (int k = 0; k < 3; ++k) g(k, j) = grad_(k + 1, j, c);
+      g(3, j) = (grad_(4, j, c) - wc[4] / wc[0] * grad_(0, j, c)) / (wc[0] * gas.gas_constant);
+    }
+    return g;
+  };
+
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (Index f = 0; f < nf; ++f) {
+    const Index o = mesh_.owner(f);
+    const Index nb = mesh_.neighbour(f);
+    const Vector3& area = mesh_.face_area(f);
+    const double mag = mesh_.face_area_magnitude(f);
+    const Vector3 unit = area / mag;
+    const Vector3& xf = mesh_.face_centre(f);
+    const double vg = speeds(f);
+    const Primitive left = reconstruct(w, grad_, phi_, mesh_, o, xf, order);
+    const Primitive right =
+        nb >= 0 ? reconstruct(w, grad_, phi_, mesh_, nb, xf, order) : boundaries_.ghost(f, left, t, vg);
+    State flux = convective_flux(settings_.flux, left, right, unit, vg, gas, settings_.flux_options) * mag;
+
+    const bool boundary = nb < 0;
+    const BoundaryCondition* bc = boundary ? &boundaries_.condition(f) : nullptr;
+    State fv = State::Zero();
+    if (viscous && (bc == nullptr || bc->viscous())) {
+      // Face gradient: the mean of the cell gradients with its component along d replaced by the
+      // difference quotient (the face-gradient correction).
+      const Primitive wo = w.flow(o);
+      const Eigen::Matrix<double, 4, 3> go = cell_gradients(o, wo);
+      Eigen::Matrix<double, 4, 3> gf;
+      const Eigen::Vector4d qo(wo[1], wo[2], wo[3], temperature(wo, gas));
+      Eigen::Vector4d qn;
+      Vector3 d;
+      if (!boundary) {
+        const Primitive wn = w.flow(nb);
+        gf = 0.5 * (go + cell_gradients(nb, wn));
+        qn << wn[1], wn[2], wn[3], temperature(wn, gas);
+        d = mesh_.cell_centre(nb) - mesh_.cell_centre(o);
+      } else {
+        gf = go;
+        const Primitive wb = boundaries_.face_value(f, wo, t, vg);
+        qn << wb[1], wb[2], wb[3], temperature(wb, gas);
+        d = xf - mesh_.cell_centre(o);
+      }
+      const double dist = d.norm();
+      const Vector3 e = d / dist;
+      for (int k = 0; k < 4; ++k) {
+        const double along = gf.row(k).dot(e);
+        gf.row(k) += ((qn[k] - qo[k]) / dist - along) * e.transpose();
+      }
+      if (mesh_.dim() == 2) gf.col(2).setZero();
+      const Eigen::Vector4d qf = boundary ? qn : Eigen::Vector4d(0.5 * (qo + qn));
+      const double mu = viscosity(qf[3], gas);
+      const double k_heat = (bc != nullptr && !bc->conducts_heat()) ? 0.0 : conductivity(mu, gas);
+      fv = viscous_flux(Vector3(qf[0], qf[1], qf[2]), gf.topRows<3>(), gf.row(3).transpose(), mu, k_heat, area);
+      flux -= fv;
+    }
+    for (int k = 0; k < kNumVars; ++k) flux_[static_cast<std::size_t>(k) * n_faces + static_cast<std::size_t>(f)] = flux[k];
+    if (boundary) {
+      const auto b = static_cast<std::size_t>(f - n_interior);
+      out.pressure_force[b] = Vector3(flux[1] + fv[1], flux[2] + fv[2], flux[3] + fv[3]) - freestream_[4] * area;
+      out.viscous_force[b] = -Vector3(fv[1], fv[2], fv[3]);
+    }
+  }
+
+  const Index n = mesh_.n_cells();
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (Index c = 0; c < n; ++c) {
+    const auto faces = mesh_.cell_faces(c);
+    const auto signs = mesh_.cell_face_signs(c);
+    for (int k = 0; k < kNumVars; ++k) {
+      double sum = 0.0;
+      for (std::size_t j = 0; j < faces.size(); ++j) {
+        sum += signs[j] * flux_[static_cast<std::size_t>(k) * n_faces + static_cast<std::size_t>(faces[j])];
+      }
+      if (!source_.empty()) sum -= mesh_.cell_volume(c) * source_[static_cast<std::size_t>(c)][k];
+      out.values(k, c) = sum;
+    }
+  }
+}
+
+}  // namespace bfsi::fluid::fv

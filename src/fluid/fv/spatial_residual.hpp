@@ -1,0 +1,56 @@
+// The spatial residual R(U) of the finite-volume discretisation: reconstruction, convective and viscous
+// face fluxes, boundary conditions, volume sources, and the wall tractions that come with them.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "fluid/fv/boundary_conditions.hpp"
+#include "fluid/fv/gradients.hpp"
+
+namespace bfsi::fluid::fv {
+
+/// One evaluation of R(U): per cell the sum of the outward face fluxes minus the volume source, and
+/// per boundary face the force of the fluid on the wall (pressure part with p - p_inf, viscous part).
+struct Residual {
+  ResidualValues values;
+  std::vector<Vector3> pressure_force, viscous_force;
+  State cell(Index c) const { return values.flow(c); }
+};
+
+class SpatialResidual {
+public:
+  /// The mesh, settings and boundary table must outlive the residual.
+  SpatialResidual(const mesh::Mesh& mesh, const Settings& settings, const BoundaryTable& boundaries,
+                  const Primitive& freestream, int threads);
+
+  /// A residual of the right size.
+  Residual make_residual(int n_vars) const;
+
+  /// A volume source S(x) added to the conservation laws (manufactured solutions).
+  void set_source(const std::function<State(const Vector3&)>& source);
+  /// Normal speeds of the faces (ALE; one per face, along the face area vector); empty: fixed mesh.
+  void set_face_grid_speeds(std::vector<double> speeds);
+  FaceSpeeds grid_speeds() const { return FaceSpeeds{grid_speed_}; }
+
+  /// R(U) of `state` at time t with spatial order 1 or 2 into `out`.
+  void evaluate(const FlowState& state, double t, int order, Residual& out);
+  /// The primitive-variable gradients of `state` into `out` (leaves the residual's own scratch alone).
+  void gradients(const FlowState& state, double t, GradientField& out) const;
+
+private:
+  const mesh::Mesh& mesh_;
+  const Settings& settings_;
+  const BoundaryTable& boundaries_;
+  Primitive freestream_;
+  int threads_ = 1;
+  LeastSquaresGradients lsq_;
+  SlopeLimiters limiters_;
+  GradientField grad_;
+  PrimitiveValues phi_;
+  std::vector<double> flux_;  ///< per face, variable k of face f at [k * n_faces + f]
+  std::vector<State> source_;
+  std::vector<double> grid_speed_;
+};
+
+}  // namespace bfsi::fluid::fv

@@ -1,0 +1,221 @@
+// The run loop of `bfsi flow`: history, progress, fields, wall table, summary, checkpoints, restart.
+#include "sim/flow_run.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/interrupt.hpp"
+#include "core/log.hpp"
+#include "core/progress.hpp"
+#include "core/strings.hpp"
+#include "fluid/fv/solver.hpp"
+#include "fluid/fv/vtu.hpp"
+#include "io/files.hpp"
+#include "mesh/mesh_case.hpp"
+
+namespace bfsi::sim {
+
+namespace {
+
+namespace fv = fluid::fv;
+
+constexpr const char* kCheckpoint = "checkpoint.bin";
+
+void write_wall_table(const fv::Solver& solver, const std::filesystem::path& file) {
+  const auto& m = solver.mesh();
+  const auto& w = solver.freestream();
+  const double q = 0.5 * w[0] * fv::velocity(w).squaredNorm();
+  io::CsvWriter out(file, {"patch_index", "x", "y", "z", "area", "nx", "ny", "nz", "fx", "fy", "fz", "cp"});
+  for (const auto& l : solver.loads()) {
+    const mesh::Patch& patch = m.patch(l.patch);
+    const auto forces = solver.face_forces(l.patch);
+    const double index = static_cast<double>(&patch - m.patches().data());
+    for (mesh::Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+      const Vector3& x = m.face_centre(f);
+      const double a = m.face_area_magnitude(f);
+      const Vector3 n = m.face_area(f) / a;  // out of the fluid, into the body
+      const Vector3& force = forces[static_cast<std::size_t>(f - patch.first_face)];
+      out.row({index, x.x(), x.y(), x.z(), a, n.x(), n.y(), n.z(), force.x(), force.y(), force.z(),
+               force.dot(n) / (a * q)});
+    }
+  }
+}
+
+/// The frames of the field time series, kept in fields/frames.csv so that a continued run extends it.
+class FieldSeries {
+public:
+  explicit FieldSeries(std::filesystem::path folder) : folder_(std::move(folder)) {
+    const std::filesystem::path list = folder_ / "frames.csv";
+    if (std::filesystem::exists(list)) {
+      const io::CsvTable table = io::CsvTable::read(list);
+      const std::vector<double> times = table.numbers("time");
+      const std::size_t file = table.column("file");
+      for (std::size_t r = 0; r < table.n_rows(); ++r) frames_.emplace_back(times[r], table.cell(r, file));
+    }
+  }
+  void add(const fv::Solver& solver, const std::string& name) {
+    solver.write_vtu(folder_ / name);
+    frames_.emplace_back(solver.time(), name);
+    fv::write_pvd(folder_ / "flow.pvd", frames_);
+    std::string text = "time,file\n";
+    for (const auto& [t, file] : frames_) text += fmt::format("{},{}\n", core::format_number(t), file);
+    io::write_atomic(folder_ / "frames.csv", text);
+  }
+
+private:
+  std::filesystem::path folder_;
+  std::vector<std::pair<double, std::string>> frames_;
+};
+
+/// Iterations of the steady run that a continued run starts after (from the earlier summary).
+int previous_iterations(const std::filesystem::path& folder) {
+  const std::filesystem::path file = folder / "summary.json";
+  if (!std::filesystem::exists(file)) return 0;
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_object() && j.contains("iterations") ? j["iterations"].get<int>() + 1 : 0;
+}
+
+}  // namespace
+
+int run_flow(const io::Case& config, const io::RunFolder& folder, const FlowRunOptions& options) {
+  const fv::Settings settings = fv::settings_from_case(config);
+  auto log = core::logger("fv");
+  const auto start = std::chrono::steady_clock::now();
+  const bool restart = !options.restart.empty();
+  const std::filesystem::path checkpoint_in = options.restart / kCheckpoint;
+  if (restart && !std::filesystem::exists(checkpoint_in)) {
+    throw core::InputError(fmt::format("--restart {}: no {} there (a run writes it at its end and every "
+                                       "fluid.fv.output.checkpoint_interval steps)",
+                                       options.restart.string(), kCheckpoint));
+  }
+  const mesh::Mesh m(mesh::mesh_data_from_case(config));
+  log->info("{}D mesh of {} cells; {} flux, order {}, {} time scheme{} -> {}", m.dim(), m.n_cells(),
+            fv::to_string(settings.flux), settings.order, fv::to_string(settings.scheme),
+            settings.preconditioning.enabled ? ", low-Mach preconditioning" : "", folder.root().string());
+  fv::Solver solver(m, settings);
+  solver.set_freestream();
+  int iteration_offset = 0;
+  if (restart) {
+    solver.read_checkpoint(checkpoint_in);
+    iteration_offset = settings.steps == 0 ? previous_iterations(options.restart) : 0;
+    log->info("continuing {} from t = {} s, step {}", options.restart.string(), solver.time(), solver.physical_steps());
+    if (settings.steps > 0 && solver.physical_steps() >= settings.steps) {
+      throw core::InputError(fmt::format("--restart {}: the checkpoint is at step {} of fluid.fv.time.steps = {}; "
+                                         "raise fluid.fv.time.steps to continue (--set fluid.fv.time.steps=N)",
+                                         options.restart.string(), solver.physical_steps(), settings.steps));
+    }
+  }
+  // A continued run in its own folder appends to the history it started.
+  const bool append = restart && std::filesystem::equivalent(options.restart, folder.root());
+  io::CsvWriter history(folder.file("history.csv"),
+                        {"iteration", "time", "res_rho", "res_mx", "res_my", "res_mz", "res_e", "cl", "cd", "cm", "cfx",
+                         "cfy", "cfz", "wall_s"},
+                        append);
+  // wall_s: seconds since the start of the run (mesh included), for time-to-converge comparisons.
+  auto wall_s = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  FieldSeries fields(folder.root() / "fields");
+  nlohmann::json summary;
+  std::string status = "completed";
+
+  auto finish = [&] {
+    write_wall_table(solver, folder.file("wall.csv"));
+    solver.write_checkpoint(folder.file(kCheckpoint));
+    const auto loads = solver.loads();
+    const auto c = solver.coefficients(loads);
+    summary["status"] = status;
+    summary["cells"] = m.n_cells();
+    summary["cl"] = c.lift;
+    summary["cd"] = c.drag;
+    summary["cm"] = c.moment.z();
+    summary["force_coefficient"] = {c.force.x(), c.force.y(), c.force.z()};
+    summary["moment_coefficient"] = {c.moment.x(), c.moment.y(), c.moment.z()};
+    nlohmann::json patches = nlohmann::json::object();
+    for (const auto& l : loads) {
+      patches[l.patch] = {{"pressure_force", {l.pressure_force.x(), l.pressure_force.y(), l.pressure_force.z()}},
+                          {"viscous_force", {l.viscous_force.x(), l.viscous_force.y(), l.viscous_force.z()}},
+                          {"moment", {l.moment.x(), l.moment.y(), l.moment.z()}}};
+    }
+    summary["patches"] = patches;
+    summary["threads"] = solver.n_threads();
+    summary["linear_iterations"] = solver.linear_iterations();
+    summary["wall_time_s"] = wall_s();
+    if (restart) summary["restarted_from"] = options.restart.string();
+    io::write_json(folder.file("summary.json"), summary);
+    std::printf("CL %.6f  CD %.6f  CM %.6f  (%s%s)\n", c.lift, c.drag, c.moment.z(), folder.root().string().c_str(),
+                status == "completed" ? "" : ", interrupted");
+  };
+
+  try {
+    if (settings.steps == 0) {
+      core::Progress progress("fv steady", static_cast<std::size_t>(settings.max_iterations));
+      const auto result = solver.solve_steady([&](int it, const fv::ResidualNorms& norms) {
+        const auto c = solver.coefficients(solver.loads());
+        history.row({static_cast<double>(it + iteration_offset), 0.0, norms.rms[0], norms.rms[1], norms.rms[2],
+                     norms.rms[3], norms.rms[4], c.lift, c.drag, c.moment.z(), c.force.x(), c.force.y(), c.force.z(),
+                     wall_s()});
+        progress.update(static_cast<std::size_t>(it), fmt::format("res {:.2e} CL {:.5f}", norms.density(), c.lift));
+        return !core::interrupt_requested();
+      });
+      progress.finish();
+      if (core::interrupt_requested()) status = "interrupted";
+      summary["iterations"] = result.iterations + iteration_offset;
+      summary["converged"] = result.converged;
+      summary["converged_by"] = !result.converged ? "none" : result.coefficients_converged ? "coefficients" : "residual";
+      summary["residual_drop"] = result.residual_drop;
+      fields.add(solver, "flow.vtu");
+    } else {
+      const int every = static_cast<int>(config.integer("fluid.fv.output.field_interval"));
+      const int checkpoint_every = static_cast<int>(config.integer("fluid.fv.output.checkpoint_interval"));
+      const int first = solver.physical_steps() + 1;
+      core::Progress progress("fv unsteady", static_cast<std::size_t>(settings.steps));
+      int step = first;
+      for (; step <= settings.steps; ++step) {
+        int inner = 1;
+        if (settings.scheme == fv::TimeScheme::bdf2) inner = solver.step_dual_time(settings.time_step);
+        else solver.step_explicit(settings.time_step);
+        const auto norms = solver.residual_norms();
+        const auto c = solver.coefficients(solver.loads());
+        history.row({static_cast<double>(inner), solver.time(), norms.rms[0], norms.rms[1], norms.rms[2], norms.rms[3],
+                     norms.rms[4], c.lift, c.drag, c.moment.z(), c.force.x(), c.force.y(), c.force.z(), wall_s()});
+        progress.update(static_cast<std::size_t>(step), fmt::format("t {:.4g} CL {:.5f}", solver.time(), c.lift));
+        const bool interrupted = core::interrupt_requested();
+        if ((every > 0 && step % every == 0) || step == settings.steps || interrupted) {
+          fields.add(solver, fmt::format("flow_{:06d}.vtu", step));
+        }
+        if (checkpoint_every > 0 && step % checkpoint_every == 0) solver.write_checkpoint(folder.file(kCheckpoint));
+        if (interrupted) {
+          status = "interrupted";
+          break;
+        }
+      }
+      progress.finish();
+      summary["steps"] = solver.physical_steps();
+      summary["time"] = solver.time();
+    }
+  } catch (const core::RuntimeError& e) {
+    // Keep what the run wrote; the summary says where it stopped.
+    summary["status"] = "diverged";
+    summary["error"] = e.what();
+    summary["steps"] = solver.physical_steps();
+    summary["time"] = solver.time();
+    summary["wall_time_s"] = wall_s();
+    io::write_json(folder.file("summary.json"), summary);
+    throw;
+  }
+  finish();
+  if (status == "interrupted") {
+    log->warn("interrupted by signal {} at t = {} s, step {}: fields, summary and {} written; continue with "
+              "--restart {}",
+              core::interrupt_signal(), solver.time(), solver.physical_steps(), kCheckpoint, folder.root().string());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace bfsi::sim

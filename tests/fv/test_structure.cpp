@@ -1,0 +1,218 @@
+// Unit tests of the pieces of the solver: the flow state, the boundary table, the pseudo-time operator
+// and its preconditioner, BDF coefficients, step snapshots and checkpoints, side-effect-free output.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "fluid/fv/solver.hpp"
+#include "mesh/gmsh_io.hpp"
+
+using namespace bfsi;
+using namespace bfsi::fluid::fv;
+
+namespace {
+
+mesh::Mesh box(int n, mesh::CellType type = mesh::CellType::triangle) {
+  mesh::BoxSpec spec;
+  spec.type = type;
+  spec.cells = {n, n, 1};
+  mesh::MeshData data = mesh::generate_box(spec);
+  mesh::jitter_interior_nodes(data, 0.2 / n, 7u);
+  return mesh::Mesh(data);
+}
+
+Settings box_settings(BoundaryType walls) {
+  Settings s;
+  s.freestream.mach = 0.3;
+  s.freestream.alpha_deg = 10.0;
+  for (const char* p : {"xmin", "xmax", "ymin", "ymax"}) {
+    BoundarySpec b;
+    b.patch = p;
+    b.type = walls;
+    s.boundaries.push_back(b);
+  }
+  return s;
+}
+
+/// A smooth non-uniform initial state around the free stream w.
+Primitive bump(const Vector3& x, const Primitive& w) {
+  Primitive v = w;
+  const double g = std::exp(-20.0 * ((x.x() - 0.5) * (x.x() - 0.5) + (x.y() - 0.5) * (x.y() - 0.5)));
+  v[0] *= 1.0 + 0.1 * g;
+  v[1] += 20.0 * g;
+  v[4] *= 1.0 + 0.05 * g;
+  return v;
+}
+
+}  // namespace
+
+TEST(FvFlowState, PrimitiveViewFollowsTheConservativeValues) {
+  FlowState state(3, kNumVars + 2);
+  IdealGas gas;
+  Primitive w;
+  w << 1.2, 30.0, -4.0, 2.0, 1e5;
+  state.set_conservative(1, to_conservative(w, gas));
+  state.conservative()(kNumVars, 1) = 1.2 * 0.5;      // rho k
+  state.conservative()(kNumVars + 1, 1) = 1.2 * 40.0;  // rho omega
+  state.conservative().set_flow(0, to_conservative(w, gas));
+  state.conservative().set_flow(2, to_conservative(w, gas));
+  state.update_primitives(gas, 1);
+  EXPECT_LT((state.primitive(1) - w).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_DOUBLE_EQ(state.primitive()(kNumVars, 1), 0.5);
+  EXPECT_DOUBLE_EQ(state.primitive()(kNumVars + 1, 1), 40.0);
+  EXPECT_EQ(state.conservative().variable(2).size(), 3u);
+}
+
+TEST(FvBoundaryTable, WallVelocityIsPerFace) {
+  const mesh::Mesh m = box(4, mesh::CellType::quadrilateral);
+  Settings s = box_settings(BoundaryType::wall_adiabatic);
+  s.viscous = true;
+  const Primitive inf = s.freestream.primitive(s.gas);
+  BoundaryTable table(m, s, inf);
+  const mesh::Patch& bottom = m.patch("ymin");
+  std::vector<Vector3> v;
+  for (mesh::Index k = 0; k < bottom.n_faces; ++k) v.emplace_back(static_cast<double>(k), 0.0, 0.0);
+  table.set_wall_velocity("ymin", v);
+  const Primitive inside = inf;
+  for (mesh::Index k = 0; k < bottom.n_faces; ++k) {
+    const mesh::Index f = bottom.first_face + k;
+    // No slip: the face value moves with its own face, the ghost mirrors the velocity about it.
+    EXPECT_DOUBLE_EQ(table.face_value(f, inside, 0.0, 0.0)[1], static_cast<double>(k));
+    EXPECT_DOUBLE_EQ(table.ghost(f, inside, 0.0, 0.0)[1], 2.0 * k - inside[1]);
+  }
+  EXPECT_THROW(table.set_wall_velocity("ymin", std::vector<Vector3>(1)), core::LogicError);
+}
+
+TEST(FvPreconditioning, ReducesToTheIdentityAtTheSoundSpeed) {
+  IdealGas gas;
+  Primitive w;
+  w << 1.1, 3.0, 1.0, 0.0, 9e4;
+  const double c = sound_speed(w, gas);
+  EXPECT_LT((preconditioning_matrix(w, c, gas) - Block::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(preconditioned_radius(2.0, c, c), 2.0 + c, 1e-12);
+  // Its one non-unit eigenvalue is c^2 / Ur^2; the preconditioned acoustic speed scales with Ur.
+  const double ur = 4.0;
+  const Eigen::EigenSolver<Block> eigen(preconditioning_matrix(w, ur, gas));
+  double largest = 0.0;
+  for (int k = 0; k < kNumVars; ++k) largest = std::max(largest, eigen.eigenvalues()[k].real());
+  EXPECT_NEAR(largest / (c * c / (ur * ur)), 1.0, 1e-9);
+  EXPECT_LT(preconditioned_radius(3.0, c, ur), 3.0 * 3.0 + ur);
+  EXPECT_GT(preconditioned_radius(3.0, c, ur), ur);
+  EXPECT_DOUBLE_EQ(reference_velocity(1.0, c, 5.0), 5.0);
+  EXPECT_DOUBLE_EQ(reference_velocity(1e4, c, 5.0), c);
+}
+
+TEST(FvTimeIntegrators, VariableStepBdf2IsExactForQuadratics) {
+  // u(t) = t^2 at t = 0.3, 0.5, 1.0 (steps 0.2 then 0.5): (a u^(n+1) - b u^n + c u^(n-1)) / dt = 2 t.
+  const BdfCoefficients k = bdf_coefficients(0.5, 0.2, true);
+  EXPECT_NEAR((k.a * 1.0 - k.b * 0.25 + k.c * 0.09) / 0.5, 2.0, 1e-12);
+  const BdfCoefficients same = bdf_coefficients(0.1, 0.1, true);
+  EXPECT_DOUBLE_EQ(same.a, 1.5);
+  EXPECT_DOUBLE_EQ(same.b, 2.0);
+  EXPECT_DOUBLE_EQ(same.c, 0.5);
+  const BdfCoefficients first = bdf_coefficients(0.1, 0.0, false);
+  EXPECT_DOUBLE_EQ(first.a, 1.0);
+  EXPECT_DOUBLE_EQ(first.c, 0.0);
+}
+
+namespace {
+
+Settings dual_time_settings(LinearSolver solver) {
+  Settings s = box_settings(BoundaryType::slip_wall);
+  s.scheme = TimeScheme::bdf2;
+  s.linear_solver = solver;
+  s.inner_iterations = 6;
+  s.cfl = 50.0;
+  s.threads = 1;
+  return s;
+}
+
+std::vector<double> state_of(const Solver& solver) {
+  std::vector<double> v;
+  for (mesh::Index c = 0; c < solver.mesh().n_cells(); ++c) {
+    const State u = solver.conservative(c);
+    v.insert(v.end(), u.data(), u.data() + kNumVars);
+  }
+  return v;
+}
+
+}  // namespace
+
+TEST(FvSolverSteps, ARepeatedStepFromASnapshotIsBitwiseTheSame) {
+  const mesh::Mesh m = box(8);
+  for (LinearSolver ls : {LinearSolver::gmres, LinearSolver::lusgs, LinearSolver::newton_krylov}) {
+    Solver solver(m, dual_time_settings(ls));
+    const Primitive inf = solver.freestream();
+    solver.set_state([&](const Vector3& x) { return bump(x, inf); });
+    const double dt = 2e-4;
+    for (int k = 0; k < 3; ++k) solver.step_dual_time(dt);
+    const StepSnapshot snapshot = solver.save_step();
+    for (int k = 0; k < 2; ++k) solver.step_dual_time(dt);
+    const std::vector<double> first = state_of(solver);
+    const double cl_first = solver.coefficients(solver.loads()).lift;
+    solver.restore_step(snapshot);
+    EXPECT_EQ(solver.physical_steps(), 3);
+    for (int k = 0; k < 2; ++k) solver.step_dual_time(dt);
+    EXPECT_EQ(state_of(solver), first) << to_string(ls);
+    EXPECT_EQ(solver.coefficients(solver.loads()).lift, cl_first);
+    EXPECT_DOUBLE_EQ(solver.time(), 5 * dt);
+  }
+}
+
+TEST(FvSolverSteps, CheckpointPlusRestartEqualsTheUninterruptedRun) {
+  // N steps + checkpoint + a new solver from the checkpoint + N steps == 2N steps, bitwise (same threads).
+  const mesh::Mesh m = box(8);
+  const Settings s = dual_time_settings(LinearSolver::gmres);
+  const double dt = 2e-4;
+  const int n = 3;
+  Solver whole(m, s);
+  const Primitive inf = whole.freestream();
+  whole.set_state([&](const Vector3& x) { return bump(x, inf); });
+  for (int k = 0; k < 2 * n; ++k) whole.step_dual_time(dt);
+
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "bfsi_fv_checkpoint_test.bin";
+  {
+    Solver first(m, s);
+    first.set_state([&](const Vector3& x) { return bump(x, inf); });
+    for (int k = 0; k < n; ++k) first.step_dual_time(dt);
+    first.write_checkpoint(file);
+  }
+  Solver second(m, s);
+  second.read_checkpoint(file);
+  EXPECT_EQ(second.physical_steps(), n);
+  for (int k = 0; k < n; ++k) second.step_dual_time(dt);
+  EXPECT_EQ(state_of(second), state_of(whole));
+  EXPECT_EQ(second.time(), whole.time());
+
+  // A checkpoint of another mesh, or a file that is not one, is an input error naming the file.
+  const mesh::Mesh other = box(6);
+  Solver wrong(other, s);
+  EXPECT_THROW(wrong.read_checkpoint(file), core::InputError);
+  { std::ofstream(file) << "not a checkpoint"; }
+  EXPECT_THROW(second.read_checkpoint(file), core::InputError);
+  std::filesystem::remove(file);
+}
+
+TEST(FvSolverOutput, WritingFieldsLeavesTheStateAlone) {
+  const mesh::Mesh m = box(6);
+  Settings s = box_settings(BoundaryType::farfield);
+  s.viscous = true;
+  Solver solver(m, s);
+  const Primitive inf = solver.freestream();
+  solver.set_state([&](const Vector3& x) { return bump(x, inf); });
+  solver.compute_residual(0.0);
+  std::vector<double> before;
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) before.push_back(solver.residual(c)[1]);
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "bfsi_fv_output_test.vtu";
+  solver.write_vtu(file);
+  std::vector<double> after;
+  for (mesh::Index c = 0; c < m.n_cells(); ++c) after.push_back(solver.residual(c)[1]);
+  EXPECT_EQ(before, after);
+  EXPECT_TRUE(std::filesystem::file_size(file) > 0);
+  std::filesystem::remove(file);
+}
