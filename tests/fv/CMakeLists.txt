@@ -15,3 +15,11 @@ bfsi_add_test(test_fv_naca
   DEPS bfsi_fluid
   LABELS validation
   TIMEOUT 3600)
+bfsi_add_test(test_fv_low_mach
+  SOURCES test_low_mach.cpp
+  DEPS bfsi_fluid
+  LABELS verification)
+bfsi_add_test(test_fv_low_mach_open
+  SOURCES test_low_mach_open.cpp
+  DEPS bfsi_fluid
+  LABELS open)

@@ -216,3 +216,18 @@ TEST(FvSolverOutput, WritingFieldsLeavesTheStateAlone) {
   EXPECT_TRUE(std::filesystem::file_size(file) > 0);
   std::filesystem::remove(file);
 }
+
+TEST(FvPreconditioning, PreconditionedRoeDissipationIsRoesAtTheSoundSpeed) {
+  IdealGas gas;
+  Primitive l, r;
+  l << 1.2, 80.0, 10.0, -5.0, 1.0e5;
+  r << 1.1, 60.0, -20.0, 3.0, 0.93e5;
+  const Vector3 n = Vector3(0.6, 0.8, 0.0);
+  const FluxOptions options;
+  const State roe = euler_flux(l, n, 0.0, gas) + euler_flux(r, n, 0.0, gas) - 2.0 * roe_flux(l, r, n, 0.0, gas, options);
+  // A floor above the sound speed makes Ur = c: no preconditioning.
+  const State pre = preconditioned_roe_dissipation(l, r, n, 0.0, 1e6, gas, options);
+  EXPECT_LT((pre - roe).cwiseAbs().maxCoeff(), 1e-8 * roe.cwiseAbs().maxCoeff());
+  // Consistency: no dissipation between equal states, whatever Ur.
+  EXPECT_LT(preconditioned_roe_dissipation(l, l, n, 0.0, 10.0, gas, options).cwiseAbs().maxCoeff(), 1e-9);
+}

@@ -66,16 +66,60 @@ double harten(double lambda, double delta) {
 
 }  // namespace
 
+State preconditioned_roe_dissipation(const Primitive& left, const Primitive& right, const Vector3& n,
+                                     double grid_speed, double ur_floor, const IdealGas& gas, const FluxOptions& options) {
+  const RoeAverage a = roe_average(left, right, n, gas);
+  const double q = a.vn - grid_speed;
+  const double c2 = a.c * a.c;
+  const double speed = std::sqrt(a.u * a.u + a.v * a.v + a.w * a.w);
+  const double ur = std::min(a.c, std::max(speed, ur_floor));
+  const double b = ur * ur / c2;
+  // Entropy and shear waves: |U| with the linear-wave entropy fix at a width that scales with Ur.
+  const double delta_linear = options.entropy_fix_linear * ur;
+  const double s = delta_linear > 0.0 ? harten(q, delta_linear) : std::abs(q);
+  // Preconditioned acoustic speeds u' +- c' and the coefficients of |K| = a0 I + a1 K.
+  const double alpha = 0.5 * (1.0 - b);
+  const double cp = std::sqrt(alpha * alpha * q * q + ur * ur);
+  const double lp = q * (1.0 - alpha) + cp, lm = q * (1.0 - alpha) - cp;
+  const double delta = std::max(options.entropy_fix * cp, 1e-300);
+  const double alp = harten(lp, delta), alm = harten(lm, delta);
+  const double a1 = (alp - alm) / (lp - lm), a0 = (lp * alm - lm * alp) / (lp - lm);
+
+  const Primitive dw = right - left;
+  const double dvn = dw[1] * n.x() + dw[2] * n.y() + dw[3] * n.z();
+  const State du = to_conservative(right, gas) - to_conservative(left, gas);
+  // Acoustic coordinates of dU in the basis (e, m): dp / c^2 and rho dU_n.
+  const double ea = dw[4] / c2, ma = a.rho * dvn;
+  const double ea2 = a0 * ea + a1 * (b * q * ea + b * ma);
+  const double ma2 = a0 * ma + a1 * (c2 * ea + q * ma);
+  State e, m;
+  e << 1.0, a.u, a.v, a.w, a.h;
+  m << 0.0, n.x(), n.y(), n.z(), a.vn;
+  return s * (du - ea * e - ma * m) + (ea2 / b) * e + ma2 * m;
+}
+
 State roe_flux(const Primitive& left, const Primitive& right, const Vector3& n, double grid_speed,
                const IdealGas& gas, const FluxOptions& options) {
+  if (options.preconditioning_floor > 0.0) {
+    return 0.5 * (euler_flux(left, n, grid_speed, gas) + euler_flux(right, n, grid_speed, gas) -
+                  preconditioned_roe_dissipation(left, right, n, grid_speed, options.preconditioning_floor, gas, options));
+  }
   const RoeAverage a = roe_average(left, right, n, gas);
   const double delta = std::max(options.entropy_fix * a.c, 1e-300);
   const double q = a.vn - grid_speed;
   // The acoustic (genuinely nonlinear) waves get the full fix; the linear waves a separate width
   // (zero keeps a stationary contact exact, a small one makes |lambda| smooth at stagnation points,
   // which steady implicit solves need).
+  // Rieper's fix: z dvn in the acoustic strengths, z = min(1, max(M_left, M_right)) (1 without the fix).
+  // The width of the linear waves' entropy fix scales with z too: a width of a fraction of c would
+  // swamp the entropy and shear waves, whose speed is |u| ~ M c.
+  double z = 1.0;
+  if (options.low_mach_fix) {
+    const double ml = velocity(left).norm() / sound_speed(left, gas), mr = velocity(right).norm() / sound_speed(right, gas);
+    z = std::min(1.0, std::max(ml, mr));
+  }
   const double l1 = harten(q - a.c, delta), l4 = harten(q + a.c, delta);
-  const double delta_linear = options.entropy_fix_linear * a.c;
+  const double delta_linear = options.entropy_fix_linear * z * a.c;
   const double l2 = delta_linear > 0.0 ? harten(q, delta_linear) : std::abs(q);
 
   const double drho = right[0] - left[0];
@@ -85,12 +129,6 @@ State roe_flux(const Primitive& left, const Primitive& right, const Vector3& n, 
   const double c2 = a.c * a.c;
 
   // Wave strengths and right eigenvectors (acoustic waves 1 and 4, entropy and shear waves 2-3).
-  // Rieper's fix: z dvn in the acoustic strengths, z = min(1, max(M_left, M_right)) (1 without the fix).
-  double z = 1.0;
-  if (options.low_mach_fix) {
-    const double ml = velocity(left).norm() / sound_speed(left, gas), mr = velocity(right).norm() / sound_speed(right, gas);
-    z = std::min(1.0, std::max(ml, mr));
-  }
   const double s1 = l1 * (dp - a.rho * a.c * z * dvn) / (2.0 * c2);
   const double s4 = l4 * (dp + a.rho * a.c * z * dvn) / (2.0 * c2);
   const double s2 = l2 * (drho - dp / c2);

@@ -20,6 +20,9 @@ struct FluxOptions {
   /// Roe: Rieper's low-Mach fix (J. Comput. Phys. 230, 2011): the normal-velocity jump in the acoustic wave
   /// strengths is scaled by z = min(1, M_local), so that the pressure fluctuations scale with M^2.
   bool low_mach_fix = false;
+  /// Roe: > 0 gives the Weiss-Smith preconditioned dissipation P |P^-1 A| dU, consistent with the low-Mach
+  /// preconditioner of the pseudo-time term, with reference velocity Ur = min(c, max(|u|, this speed)).
+  double preconditioning_floor = 0.0;
   double mach_ref = 0.3;      ///< AUSM+-up: reference (free-stream) Mach number of the low-speed scaling
 };
 
@@ -33,6 +36,15 @@ State euler_flux(const Primitive& w, const Vector3& n, double grid_speed, const 
 /// Dynamics, 2nd ed., Sec. 4.3.3), optionally with Rieper's low-Mach fix (FluxOptions::low_mach_fix).
 State roe_flux(const Primitive& left, const Primitive& right, const Vector3& n, double grid_speed,
                const IdealGas& gas, const FluxOptions& options);
+
+/// The Weiss-Smith preconditioned Roe dissipation D = P |P^-1 A| dU through unit normal n (the flux is
+/// 1/2 (F_L + F_R - D)), with P the pseudo-time preconditioner of preconditioning.hpp at reference velocity ur.
+/// On the acoustic subspace spanned by e = (1, u, H) and m = (0, n, U) the matrix P^-1 A acts as
+/// K = [[b U, b], [c^2, U]] (b = Ur^2/c^2, eigenvalues u' +- c'), so |K| = a0 I + a1 K with
+/// a1 = (|l+| - |l-|)/(l+ - l-), a0 = (l+ |l-| - l- |l+|)/(l+ - l-); the entropy and shear parts keep |U|.
+/// Reduces to Roe's dissipation for ur = c.
+State preconditioned_roe_dissipation(const Primitive& left, const Primitive& right, const Vector3& n,
+                                     double grid_speed, double ur_floor, const IdealGas& gas, const FluxOptions& options);
 
 /// HLLC (Toro, Spruce and Speares 1994) with Einfeldt/Roe wave-speed estimates (Batten et al. 1997).
 State hllc_flux(const Primitive& left, const Primitive& right, const Vector3& n, double grid_speed,

@@ -245,6 +245,10 @@ Settings settings_from_case(const io::Case& config) {
     throw core::InputError(config.describe("fluid.fv.preconditioning.enabled",
                                            "preconditioning is for the implicit schemes (implicit, bdf2), not rk3"));
   }
+  if (s.preconditioning.enabled && s.flux == FluxScheme::roe) {
+    // The dissipation consistent with the preconditioner (Weiss-Smith), with the same cut-off.
+    s.flux_options.preconditioning_floor = s.preconditioning.cutoff * s.freestream.primitive(s.gas).segment<3>(1).norm();
+  }
   s.load_patches = config.strings("fluid.fv.loads.patches");
   s.farfield_vortex = config.boolean("fluid.fv.freestream.vortex_correction");
   const auto& vc = config.reals("fluid.fv.freestream.vortex_centre");
