@@ -16,7 +16,7 @@ namespace bfsi::fluid::fv {
 namespace {
 const std::vector<BoundaryType>& all_types() {
   static const std::vector<BoundaryType> types{
-      BoundaryType::farfield,  BoundaryType::inflow_total,   BoundaryType::outflow_pressure,
+      BoundaryType::farfield,  BoundaryType::inflow_total, BoundaryType::inflow_velocity,   BoundaryType::outflow_pressure,
       BoundaryType::slip_wall, BoundaryType::symmetry,       BoundaryType::wall_adiabatic,
       BoundaryType::wall_isothermal, BoundaryType::dirichlet};
   return types;
@@ -27,6 +27,7 @@ std::string to_string(BoundaryType type) {
   switch (type) {
     case BoundaryType::farfield: return "farfield";
     case BoundaryType::inflow_total: return "inflow_total";
+    case BoundaryType::inflow_velocity: return "inflow_velocity";
     case BoundaryType::outflow_pressure: return "outflow_pressure";
     case BoundaryType::slip_wall: return "slip_wall";
     case BoundaryType::symmetry: return "symmetry";
@@ -100,6 +101,12 @@ Primitive inflow_total_state(const Primitive& interior, double p0, double t0, co
   const Vector3 u = speed * direction.normalized();
   Primitive w;
   w << rho, u.x(), u.y(), u.z(), p;
+  return w;
+}
+
+Primitive inflow_velocity_state(const Primitive& interior, const Vector3& u, double t, const IdealGas& gas) {
+  Primitive w;
+  w << interior[4] / (gas.gas_constant * t), u.x(), u.y(), u.z(), interior[4];
   return w;
 }
 

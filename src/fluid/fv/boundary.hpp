@@ -10,6 +10,7 @@ namespace bfsi::fluid::fv {
 enum class BoundaryType {
   farfield,          ///< characteristic (Riemann invariant) far field with the free stream
   inflow_total,      ///< subsonic inflow: total pressure, total temperature, flow direction
+  inflow_velocity,   ///< subsonic inflow: velocity (uniform or a parabolic channel profile) and temperature
   outflow_pressure,  ///< subsonic outflow: static pressure (supersonic: everything extrapolated)
   slip_wall,         ///< inviscid wall: no normal velocity
   symmetry,          ///< symmetry plane: no normal velocity, no shear, no heat flux
@@ -44,6 +45,9 @@ Primitive farfield_vortex_state(const Primitive& freestream, const Vector3& r, d
 /// domain): static pressure from the interior, isentropic relations for the rest.
 Primitive inflow_total_state(const Primitive& interior, double p0, double t0, const Vector3& direction,
                              const IdealGas& gas);
+
+/// Subsonic inflow with prescribed velocity u and static temperature t: pressure from the interior.
+Primitive inflow_velocity_state(const Primitive& interior, const Vector3& u, double t, const IdealGas& gas);
 
 /// Outflow at static pressure p (subsonic); a supersonic outflow keeps the interior state.
 Primitive outflow_pressure_state(const Primitive& interior, double p, const Vector3& n, const IdealGas& gas);

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -42,6 +43,31 @@ public:
 private:
   double p0_, t0_;
   Vector3 direction_;
+  IdealGas gas_;
+};
+
+/// Subsonic inflow at a prescribed velocity (uniform or a parabolic channel profile) and temperature.
+class InflowVelocityCondition final : public BoundaryCondition {
+public:
+  InflowVelocityCondition(const BoundarySpec& spec, const IdealGas& gas)
+      : velocity_(spec.wall_velocity), temperature_(spec.temperature), parabolic_(spec.profile == "parabolic"),
+        axis_(spec.profile_axis), low_(spec.profile_low), high_(spec.profile_high), gas_(gas) {}
+  BoundaryType type() const override { return BoundaryType::inflow_velocity; }
+  Primitive ghost(const BoundaryFace& face, const Primitive& inside) const override {
+    double factor = 1.0;
+    if (parabolic_) {
+      const double s = std::clamp((face.centre[axis_] - low_) / (high_ - low_), 0.0, 1.0);
+      factor = 4.0 * s * (1.0 - s);
+    }
+    return inflow_velocity_state(inside, factor * velocity_, temperature_, gas_);
+  }
+
+private:
+  Vector3 velocity_;
+  double temperature_;
+  bool parabolic_;
+  int axis_;
+  double low_, high_;
   IdealGas gas_;
 };
 
@@ -164,6 +190,7 @@ BoundaryTable::BoundaryTable(const mesh::Mesh& mesh, const Settings& settings, c
         bc = std::make_unique<InflowTotalCondition>(p0, t0, direction, gas);
         break;
       }
+      case BoundaryType::inflow_velocity: bc = std::make_unique<InflowVelocityCondition>(*spec, gas); break;
       case BoundaryType::outflow_pressure: bc = std::make_unique<OutflowPressureCondition>(spec->pressure, gas); break;
       case BoundaryType::slip_wall:
       case BoundaryType::symmetry: bc = std::make_unique<MirrorCondition>(spec->type); break;

@@ -171,7 +171,7 @@ void declare_schema(io::Schema& schema) {
   io::Schema boundary;
   boundary.add_string("patch", "").required().doc("Mesh patch name");
   boundary.add_string("type", "farfield")
-      .choices({"farfield", "inflow_total", "outflow_pressure", "slip_wall", "symmetry", "wall_adiabatic",
+      .choices({"farfield", "inflow_total", "inflow_velocity", "outflow_pressure", "slip_wall", "symmetry", "wall_adiabatic",
                 "wall_isothermal", "dirichlet"})
       .doc("Boundary condition");
   boundary.add_real("pressure", 0.0).non_negative().unit("Pa")
@@ -180,7 +180,13 @@ void declare_schema(io::Schema& schema) {
       .doc("inflow_total: total temperature (0: from the free stream); wall_isothermal: wall temperature");
   boundary.add_reals("direction", {0.0, 0.0, 0.0}).min_size(3).unit("-")
       .doc("inflow_total: flow direction (zero: the free-stream direction)");
-  boundary.add_reals("velocity", {0.0, 0.0, 0.0}).min_size(3).unit("m/s").doc("No-slip walls: wall velocity");
+  boundary.add_reals("velocity", {0.0, 0.0, 0.0}).min_size(3).unit("m/s")
+      .doc("No-slip walls: wall velocity; inflow_velocity: the inflow velocity (its peak for a parabolic profile; zero: the free stream's)");
+  boundary.add_string("profile", "uniform").choices({"uniform", "parabolic"})
+      .doc("inflow_velocity: uniform, or parabolic u 4 s (1 - s) across profile_bounds (a channel inflow)");
+  boundary.add_integer("profile_axis", 1).range(0, 2).doc("inflow_velocity, parabolic: coordinate across the inlet (0 x, 1 y, 2 z)");
+  boundary.add_reals("profile_bounds", {0.0, 1.0}).min_size(2).unit("m")
+      .doc("inflow_velocity, parabolic: the walls' coordinates where the velocity vanishes");
   schema.add_table_array("fluid.fv.boundary", std::move(boundary)).doc("One [[fluid.fv.boundary]] table per patch");
 }
 
@@ -269,6 +275,18 @@ Settings settings_from_case(const io::Case& config) {
     b.direction = Vector3(d[0], d[1], d[2]);
     const auto& v = table.reals("velocity");
     b.wall_velocity = Vector3(v[0], v[1], v[2]);
+    b.profile = table.string("profile");
+    b.profile_axis = static_cast<int>(table.integer("profile_axis"));
+    const auto& bounds = table.reals("profile_bounds");
+    b.profile_low = bounds[0];
+    b.profile_high = bounds[1];
+    if (b.type == BoundaryType::inflow_velocity && b.wall_velocity.norm() == 0.0) {
+      b.wall_velocity = s.freestream.primitive(s.gas).segment<3>(1);
+    }
+    if (b.type == BoundaryType::inflow_velocity && b.temperature <= 0.0) b.temperature = s.freestream.temperature;
+    if (b.profile == "parabolic" && !(b.profile_high > b.profile_low)) {
+      throw core::InputError(table.describe("profile_bounds", "needs two rising values, the walls across the inlet"));
+    }
     if (b.type == BoundaryType::outflow_pressure && b.pressure <= 0.0) b.pressure = s.freestream.pressure;
     if (b.type == BoundaryType::wall_isothermal && b.temperature <= 0.0) {
       throw core::InputError(table.describe("temperature", "wall_isothermal needs temperature > 0"));

@@ -53,7 +53,11 @@ struct BoundarySpec {
   double pressure = 0.0;     ///< outflow: static pressure; inflow: total pressure (Pa)
   double temperature = 0.0;  ///< inflow: total temperature; isothermal wall: wall temperature (K)
   Vector3 direction = Vector3::UnitX();  ///< inflow direction
-  Vector3 wall_velocity = Vector3::Zero();
+  Vector3 wall_velocity = Vector3::Zero();  ///< no-slip walls: wall velocity; inflow_velocity: (peak) velocity
+  /// inflow_velocity: "uniform", or "parabolic" (u 4 s (1 - s), s from profile_bounds along profile_axis).
+  std::string profile = "uniform";
+  int profile_axis = 1;
+  double profile_low = 0.0, profile_high = 1.0;
 };
 
 /// Everything the solver needs besides the mesh.
