@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cli/batch.hpp"
+#include "cli/campaign_sensitivity.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/strings.hpp"
@@ -69,6 +70,7 @@ io::Schema campaign_schema() {
   schema.add_string("campaign.model", "2fi").doc("Model fitted to each response (linear, 2fi, quadratic, full, terms)");
   schema.add_bool("campaign.nominal", true).doc("One more run at the centre of the factor ranges, checked against the model");
   io::Schema factor = doe::factor_schema();
+  add_sensitivity_keys(schema, factor);
   factor.add_string("key", "").required().doc("Case key the factor sets (e.g. strip.length)");
   schema.add_table_array("campaign.factor", factor).min_size(1).doc("The factors");
   io::Schema check;
@@ -98,6 +100,7 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
   spec.array = campaign.string("campaign.array");
   spec.runs = static_cast<std::size_t>(campaign.integer("campaign.runs"));
   spec.fraction = static_cast<std::size_t>(campaign.integer("campaign.fraction"));
+  set_sensitivity_spec(campaign, spec);
   const doe::Design design = doe::build_design(spec);
 
   const std::filesystem::path root = out.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
@@ -220,6 +223,7 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
     }
     summary["responses"][name] = {{"r2", analysis.fit.r2}, {"adj_r2", analysis.fit.adj_r2}, {"checks", checks}};
   }
+  page += sensitivity_section(campaign, design, design_table, root, summary);
   if (!check_rows.empty()) {
     io::write_atomic(root / "checks.csv",
                      io::CsvTable({"run", "response", "simulated", "predicted", "error_percent"}, check_rows).to_csv());

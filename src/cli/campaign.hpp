@@ -21,4 +21,7 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
 /// Registers `bfsi doe run CAMPAIGN.toml` under the doe command.
 void add_doe_run_command(CLI::App* doe, Globals& globals, Action& action);
 
+/// Registers `bfsi doe sensitivity` and `bfsi doe uncertainty` (cmd_doe_sensitivity.cpp) under the doe command.
+void add_doe_sensitivity_commands(CLI::App* doe, Action& action);
+
 }  // namespace bfsi::cli

@@ -547,6 +547,7 @@ void add_doe_command(CLI::App& app, Globals& globals, Action& action) {
   add_solve(command, action);
   add_optimize(command, action);
   add_doe_run_command(command, globals, action);
+  add_doe_sensitivity_commands(command, action);
 }
 
 }  // namespace bfsi::cli

@@ -4,4 +4,5 @@ bfsi_add_library(doe
           space_filling.cpp design_builder.cpp model.cpp regression.cpp
           effects.cpp signal_to_noise.cpp model_selection.cpp analysis.cpp
           surrogate.cpp inverse_design.cpp optimizer.cpp
+          distribution.cpp sobol_indices.cpp morris.cpp polynomial_sobol.cpp uncertainty.cpp sensitivity_design.cpp sensitivity_analysis.cpp
   DEPS bfsi_io Boost::boost NLopt::nlopt)

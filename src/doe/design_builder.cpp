@@ -8,12 +8,13 @@
 #include "doe/factorial.hpp"
 #include "doe/orthogonal_array.hpp"
 #include "doe/response_surface_design.hpp"
+#include "doe/sensitivity_design.hpp"
 #include "doe/space_filling.hpp"
 
 namespace bfsi::doe {
 
 std::vector<std::string> design_types() {
-  return {"full-factorial",
+  std::vector<std::string> types = {"full-factorial",
           "general-factorial",
           "fractional-factorial",
           "plackett-burman",
@@ -24,6 +25,8 @@ std::vector<std::string> design_types() {
           "lhs-maximin",
           "sobol",
           "halton"};
+  for (const auto& t : sensitivity_design_types()) types.push_back(t);
+  return types;
 }
 
 Design build_design(const DesignSpec& spec) {
@@ -64,6 +67,20 @@ Design build_design(const DesignSpec& spec) {
     return latin_hypercube(spec.factors, runs("lhs-maximin"), true, spec.options.seed, spec.options);
   if (type == "sobol") return sobol_points(spec.factors, runs("sobol"), 0, spec.options);
   if (type == "halton") return halton_points(spec.factors, runs("halton"), spec.options);
+  for (const auto& t : sensitivity_design_types()) {
+    if (type != t) continue;
+    if (spec.options.replicates != 1 || spec.options.center_points != 0 || spec.options.randomize)
+      throw core::InputError(fmt::format("a {} design keeps its own run order: no replicates, centre points or randomisation", type));
+    if (type == "sensitivity")
+      return saltelli_design(spec.factors, spec.distributions, runs("sensitivity"), spec.second_order, spec.options.seed);
+    if (type == "morris" || type == "morris-radial") {
+      const MorrisOptions morris{type == "morris" ? MorrisScheme::trajectory : MorrisScheme::radial, runs("morris"),
+                                 spec.levels, spec.options.seed};
+      return morris_design(spec.factors, morris);
+    }
+    return monte_carlo_design(spec.factors, spec.distributions, runs(type.c_str()), parse_sampling_method(type),
+                              spec.options.seed);
+  }
   const auto types = design_types();
   const auto guess = core::closest_match(type, types);
   throw core::InputError(fmt::format("unknown design type '{}': one of {}{}", type, fmt::join(types, ", "),

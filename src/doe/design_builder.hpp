@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "doe/design.hpp"
+#include "doe/distribution.hpp"
 
 namespace bfsi::doe {
 
@@ -20,10 +21,14 @@ struct DesignSpec {
   std::size_t runs = 0;                 ///< plackett-burman (0: smallest), lhs, sobol, halton
   std::string ccd_variant = "circumscribed";
   double alpha = 0.0;  ///< ccd axial distance (0: rotatable)
+  std::vector<Distribution> distributions;  ///< sensitivity, monte-carlo: one per factor (empty: uniform)
+  bool second_order = false;                ///< sensitivity: also the BA_i blocks (S_ij)
+  int levels = 4;                           ///< morris: levels p of the trajectory grid
 };
 
 /// full-factorial, general-factorial, fractional-factorial, plackett-burman, taguchi, ccd,
-/// box-behnken, lhs, lhs-maximin, sobol, halton.
+/// box-behnken, lhs, lhs-maximin, sobol, halton, and sensitivity_design_types() (sensitivity: `runs` is
+/// the base sample N; morris, morris-radial: `runs` is the number of trajectories or blocks).
 std::vector<std::string> design_types();
 
 /// Builds the design a spec names; throws core::InputError for a bad spec (with a "did you mean").

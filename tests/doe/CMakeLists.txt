@@ -3,6 +3,14 @@ bfsi_add_test(test_doe_unit
   SOURCES test_designs.cpp test_analysis.cpp test_inverse_optimize.cpp
   DEPS bfsi_doe
   LABELS unit)
+bfsi_add_test(test_doe_sensitivity_unit
+  SOURCES test_sensitivity.cpp
+  DEPS bfsi_doe
+  LABELS unit)
+bfsi_add_test(test_doe_sensitivity_verification
+  SOURCES test_sensitivity_verification.cpp
+  DEPS bfsi_doe
+  LABELS verification)
 bfsi_add_test(test_doe_paper
   SOURCES test_paper_strip.cpp
   DEPS bfsi_doe
