@@ -26,3 +26,9 @@ bfsi_add_test(test_doe_cli
   LABELS unit)
 target_compile_definitions(test_doe_cli PRIVATE BFSI_EXECUTABLE="$<TARGET_FILE:bfsi>")
 add_dependencies(test_doe_cli bfsi)
+bfsi_add_test(test_doe_sensitivity_cli
+  SOURCES test_sensitivity_cli.cpp
+  DEPS bfsi_io
+  LABELS unit)
+target_compile_definitions(test_doe_sensitivity_cli PRIVATE BFSI_EXECUTABLE="$<TARGET_FILE:bfsi>")
+add_dependencies(test_doe_sensitivity_cli bfsi)
