@@ -25,6 +25,8 @@ struct Source {
   std::vector<std::string> responses;
   std::string model;
   std::string surrogate;
+  std::vector<std::string> factors;
+  std::string factors_file;
   double confidence = 0.95;
   std::size_t bootstrap = 1000;
   std::uint64_t seed = 1;
@@ -36,6 +38,8 @@ void add_source_options(CLI::App* command, Source& s) {
   command->add_option("DATA", s.data, "CSV of runs with NAME and NAME_coded columns (a campaign's results.csv)");
   command->add_option("-r,--response", s.responses, "Response column(s)")->delimiter(',');
   command->add_option("-m,--model", s.model, "Fit this model to DATA and use it as the surrogate (linear, 2fi, quadratic, ...)");
+  command->add_option("-f,--factors", s.factors, "Factor columns of DATA for --model: NAME or NAME=LOW:HIGH (default: NAME_coded columns)");
+  command->add_option("--factors-file", s.factors_file, "TOML file of [[factor]] tables for --model");
   command->add_option("--surrogate", s.surrogate, "Polynomial surrogate file ([[factor]] and [surrogate] tables)");
   command->add_option("--samples", s.samples, "Base points N of a sampled surrogate (Saltelli) or samples (uncertainty)")
       ->capture_default_str()
@@ -62,6 +66,8 @@ std::vector<doe::Surrogate> surrogates_of(const Source& s) {
     options.response = response;
     options.model = s.model;
     options.fit_summary = false;
+    if (!s.factors_file.empty()) options.factors = doe::load_factors(s.factors_file);
+    for (auto& f : doe::parse_factors(s.factors)) options.factors.push_back(std::move(f));
     out.push_back(doe::make_surrogate(doe::analyze(table, options).fit, response));
   }
   return out;
@@ -100,7 +106,7 @@ int run_sensitivity(const Source& s, const std::string& method_name, bool second
   }
   if (s.data.empty()) throw core::InputError("give DATA.csv with --response, or --surrogate FILE.toml (or DATA with --model)");
   if (s.responses.empty()) throw core::InputError("name the response column (--response NAME)");
-  const io::CsvTable table = io::CsvTable::read(s.data);
+  const io::CsvTable table = doe::design_runs(io::CsvTable::read(s.data));
   const doe::RunTable runs = doe::read_run_table(table);
   const auto method = doe::parse_sensitivity_method(method_name);
   for (const auto& response : s.responses) {
@@ -135,7 +141,7 @@ int run_uncertainty(const Source& s, const std::vector<std::string>& dist_specs,
     if (!dist_specs.empty()) throw core::InputError("--dist needs a surrogate to sample (--surrogate, or DATA with --model)");
     if (s.data.empty()) throw core::InputError("give DATA.csv with --response, or --surrogate FILE.toml (or DATA with --model)");
     if (s.responses.empty()) throw core::InputError("name the response column (--response NAME)");
-    const io::CsvTable table = io::CsvTable::read(s.data);
+    const io::CsvTable table = doe::design_runs(io::CsvTable::read(s.data));
     for (const auto& response : s.responses) {
       const Vector y = doe::response_column(table, response);
       finish(response, std::vector<double>(y.data(), y.data() + y.size()), {{"source", s.data}});

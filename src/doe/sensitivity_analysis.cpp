@@ -69,6 +69,19 @@ SensitivityResult analyze_sensitivity(const Matrix& coded, const Vector& y, cons
   return result;
 }
 
+io::CsvTable design_runs(const io::CsvTable& table) {
+  if (!table.has_column("kind")) return table;
+  const std::size_t kind = table.column("kind");
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t r = 0; r < table.n_rows(); ++r) {
+    if (table.cell(r, kind) != "design") continue;
+    std::vector<std::string> row;
+    for (std::size_t c = 0; c < table.n_columns(); ++c) row.push_back(table.cell(r, c));
+    rows.push_back(std::move(row));
+  }
+  return io::CsvTable(table.header(), std::move(rows), table.source());
+}
+
 RunTable read_run_table(const io::CsvTable& table) {
   RunTable out;
   for (const auto& name : table.header()) {
@@ -194,8 +207,8 @@ std::string to_text(const SobolIndices& s) {
 }
 
 std::string to_text(const MorrisResult& r) {
-  std::string text = fmt::format("Morris screening: {} {}{}, {} runs; effects per factor range\n", r.repetitions,
-                                 to_string(r.scheme), r.scheme == MorrisScheme::trajectory ? "ies" : " blocks", r.n_runs);
+  std::string text = fmt::format("Morris screening: {} {}, {} runs; effects per factor range\n", r.repetitions,
+                                 r.scheme == MorrisScheme::trajectory ? "trajectories" : "radial blocks", r.n_runs);
   TextTable table({"factor", "mu", "mu*", "interval", "sigma", "sigma/mu*"});
   for (std::size_t i = 0; i < r.factors.size(); ++i) {
     const auto& e = r.effects[i];

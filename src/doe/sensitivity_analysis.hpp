@@ -45,6 +45,9 @@ struct RunTable {
   std::vector<std::string> factors;
   Matrix coded;
 };
+/// The rows of a campaign's results.csv that belong to its design (its `kind` column is "design"; the
+/// nominal and check runs are left out); a table without a `kind` column as it is.
+io::CsvTable design_runs(const io::CsvTable& table);
 /// Reads the factors from the NAME_coded columns of `table`. Throws core::InputError if there are none.
 RunTable read_run_table(const io::CsvTable& table);
 /// A response column: numbers, NaN for empty, nan or NA cells. Throws core::InputError for other text.

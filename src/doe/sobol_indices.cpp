@@ -147,10 +147,10 @@ std::optional<SaltelliLayout> detect_saltelli_layout(const Matrix& points, doubl
   return std::nullopt;
 }
 
-double first_order_variance(const Vector& f_a, const Vector& f_b, const Vector& f_ab,
+double first_order_variance(const Vector& f_a, const Vector& f_b, const Vector& f_ab, double mean,
                             const std::vector<std::size_t>& rows) {
   double sum = 0.0;
-  for (std::size_t j : rows) sum += f_b(ix(j)) * (f_ab(ix(j)) - f_a(ix(j)));
+  for (std::size_t j : rows) sum += (f_b(ix(j)) - mean) * (f_ab(ix(j)) - f_a(ix(j)));
   return sum / static_cast<double>(rows.size());
 }
 
@@ -198,9 +198,10 @@ SobolIndices sobol_indices(const SaltelliLayout& layout, const Vector& y, std::v
 
   auto estimate = [&](const std::vector<std::size_t>& rows) {
     Point p;
-    p.variance = mean_variance(f_a, f_b, rows).second;
+    const auto [f0, variance] = mean_variance(f_a, f_b, rows);
+    p.variance = variance;
     for (std::size_t i = 0; i < k; ++i) {
-      p.first.push_back(first_order_variance(f_a, f_b, f_ab[i], rows) / p.variance);
+      p.first.push_back(first_order_variance(f_a, f_b, f_ab[i], f0, rows) / p.variance);
       p.total.push_back(total_variance(f_a, f_ab[i], rows) / p.variance);
     }
     if (layout.second_order) {

@@ -82,9 +82,11 @@ struct SobolOptions {
   std::uint64_t seed = 1;
 };
 
-/// S_i = (1/N) sum_j f(B)_j (f(AB_i)_j - f(A)_j) / V (Saltelli et al. 2010, Table 2, Eq. b): the first-order
-/// partial variance V_i (numerator only) from one resample `rows` of base points.
-double first_order_variance(const Vector& f_a, const Vector& f_b, const Vector& f_ab, const std::vector<std::size_t>& rows);
+/// S_i = (1/N) sum_j (f(B)_j - f0) (f(AB_i)_j - f(A)_j) / V (Saltelli et al. 2010, Table 2, Eq. b, with the
+/// response centred on its mean f0 as Sobol' 2001 advises: the same expectation, a smaller variance when
+/// |f0| is large against the spread): the first-order partial variance V_i from one resample `rows`.
+double first_order_variance(const Vector& f_a, const Vector& f_b, const Vector& f_ab, double mean,
+                            const std::vector<std::size_t>& rows);
 /// V_Ti = (1/2N) sum_j (f(A)_j - f(AB_i)_j)^2 (Jansen 1999; Saltelli et al. 2010, Table 2, Eq. f).
 double total_variance(const Vector& f_a, const Vector& f_ab, const std::vector<std::size_t>& rows);
 /// Closed second-order variance V^c_ij = V_i + V_j + V_ij = V - (1/2N) sum_j (f(BA_i)_j - f(AB_j)_j)^2: BA_i and

@@ -114,8 +114,8 @@ Figure morris_chart(const doe::MorrisResult& r, const std::string& response) {
   pad_to_colour(fig, 1);
   fig.add(Series{"sigma = mu*", {0.0, end}, {0.0, end}, SeriesStyle::dashed});
   fig.xlim(0.0, end).ylim(0.0, end);
-  fig.title(fmt::format("Morris screening of {} ({} {}{}, {} runs)", response, r.repetitions, to_string(r.scheme),
-                        r.scheme == doe::MorrisScheme::trajectory ? "ies" : " blocks", r.n_runs))
+  fig.title(fmt::format("Morris screening of {} ({} {}, {} runs)", response, r.repetitions,
+                        r.scheme == doe::MorrisScheme::trajectory ? "trajectories" : "radial blocks", r.n_runs))
       .xlabel("mu* (mean |elementary effect|, per factor range)")
       .ylabel("sigma (sd of the elementary effects)");
   return fig;

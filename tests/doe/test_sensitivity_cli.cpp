@@ -172,6 +172,10 @@ TEST(SensitivityCli, CapsuleSensitivityCampaignShortened) {
   std::ifstream report(out / "report.md");
   const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("## Sensitivity and uncertainty (sensitivity design)"), std::string::npos);
+  // The results table holds the nominal run too: the command takes the design runs only.
+  const Result again = run("doe sensitivity " + (out / "results.csv").string() + " -r frequency_hz --bootstrap 10");
+  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("Sobol' indices: N = 2"), std::string::npos) << again.out;
 }
 
 TEST(SensitivityCli, CapsuleUncertaintyCampaignShortened) {
@@ -185,6 +189,19 @@ TEST(SensitivityCli, CapsuleUncertaintyCampaignShortened) {
   EXPECT_EQ(doc["uncertainty"]["n"].get<int>(), 8);
   EXPECT_EQ(doc["uncertainty"]["exceedances"].size(), 1u);
   EXPECT_TRUE(fs::exists(out / "sensitivity" / "max_angular_acceleration_rad_s2" / "ecdf.png"));
+}
+
+TEST(SensitivityCli, CapsuleMorrisCampaignShortened) {
+  const auto out = scratch() / "morris_strip";
+  const Result r = run("-q doe run " + kSource + "/cases/capsule/morris_strip.toml --out " + out.string() +
+                       " --set campaign.runs=2 --set campaign.bootstrap=20"
+                       " --set 'campaign.set=[\"simulation.end_time=0.3\", \"simulation.analysis_start=0.05\"]' -j 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = read_json(out / "sensitivity" / "frequency_hz" / "sensitivity.json");
+  ASSERT_FALSE(doc["morris"].is_null());
+  EXPECT_EQ(doc["morris"]["n_runs"].get<int>(), 2 * 9);
+  EXPECT_EQ(doc["morris"]["effects"].size(), 8u);
+  EXPECT_TRUE(fs::exists(out / "sensitivity" / "frequency_hz" / "morris.png"));
 }
 
 }  // namespace
