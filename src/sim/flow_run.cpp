@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <memory>
 #include <cstdio>
 #include <fstream>
 
@@ -13,6 +15,7 @@
 #include "core/log.hpp"
 #include "core/progress.hpp"
 #include "core/strings.hpp"
+#include "fluid/fv/probes.hpp"
 #include "fluid/fv/solver.hpp"
 #include "fluid/fv/vtu.hpp"
 #include "io/files.hpp"
@@ -72,6 +75,37 @@ private:
   std::vector<std::pair<double, std::string>> frames_;
 };
 
+/// The probe points of fluid.fv.output.probes and probe_line.
+std::vector<Vector3> probe_points(const io::Case& config) {
+  std::vector<Vector3> points;
+  const auto& flat = config.reals("fluid.fv.output.probes");
+  if (flat.size() % 3 != 0) {
+    throw core::InputError(config.describe("fluid.fv.output.probes", "needs three numbers (x, y, z) per point"));
+  }
+  for (std::size_t k = 0; k + 2 < flat.size(); k += 3) points.emplace_back(flat[k], flat[k + 1], flat[k + 2]);
+  const auto& line = config.reals("fluid.fv.output.probe_line");
+  if (!line.empty()) {
+    if (line.size() != 7 || line[6] < 2 || line[6] != std::floor(line[6])) {
+      throw core::InputError(config.describe("fluid.fv.output.probe_line", "needs x0, y0, z0, x1, y1, z1 and a whole n >= 2"));
+    }
+    const Vector3 a(line[0], line[1], line[2]), b(line[3], line[4], line[5]);
+    const int n = static_cast<int>(line[6]);
+    for (int k = 0; k < n; ++k) points.push_back(a + (b - a) * (static_cast<double>(k) / (n - 1)));
+  }
+  return points;
+}
+
+nlohmann::json probe_json(const fv::Probes& probes, const fv::Solver& solver) {
+  nlohmann::json out = nlohmann::json::array();
+  const auto values = probes.sample(solver);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const Vector3& x = probes.points()[k];
+    const auto& w = values[k];
+    out.push_back({{"x", {x.x(), x.y(), x.z()}}, {"rho", w[0]}, {"u", {w[1], w[2], w[3]}}, {"p", w[4]}});
+  }
+  return out;
+}
+
 /// Iterations of the steady run that a continued run starts after (from the earlier summary).
 int previous_iterations(const std::filesystem::path& folder) {
   const std::filesystem::path file = folder / "summary.json";
@@ -120,6 +154,15 @@ int run_flow(const io::Case& config, const io::RunFolder& folder, const FlowRunO
   // wall_s: seconds since the start of the run (mesh included), for time-to-converge comparisons.
   auto wall_s = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   FieldSeries fields(folder.root() / "fields");
+  const fv::Probes probes(m, probe_points(config));
+  std::unique_ptr<io::CsvWriter> probe_history;
+  if (probes.size() > 0 && settings.steps > 0) {
+    std::vector<std::string> columns{"step", "time"};
+    for (std::size_t k = 0; k < probes.size(); ++k) {
+      for (const char* q : {"p", "u", "v", "w"}) columns.push_back(fmt::format("{}_{}", q, k));
+    }
+    probe_history = std::make_unique<io::CsvWriter>(folder.file("probes.csv"), columns, append);
+  }
   nlohmann::json summary;
   std::string status = "completed";
 
@@ -145,6 +188,7 @@ int run_flow(const io::Case& config, const io::RunFolder& folder, const FlowRunO
     summary["threads"] = solver.n_threads();
     summary["linear_iterations"] = solver.linear_iterations();
     summary["wall_time_s"] = wall_s();
+    if (probes.size() > 0) summary["probes"] = probe_json(probes, solver);
     if (restart) summary["restarted_from"] = options.restart.string();
     io::write_json(folder.file("summary.json"), summary);
     std::printf("CL %.6f  CD %.6f  CM %.6f  (%s%s)\n", c.lift, c.drag, c.moment.z(), folder.root().string().c_str(),
@@ -184,6 +228,11 @@ int run_flow(const io::Case& config, const io::RunFolder& folder, const FlowRunO
         history.row({static_cast<double>(inner), solver.time(), norms.rms[0], norms.rms[1], norms.rms[2], norms.rms[3],
                      norms.rms[4], c.lift, c.drag, c.moment.z(), c.force.x(), c.force.y(), c.force.z(), wall_s()});
         progress.update(static_cast<std::size_t>(step), fmt::format("t {:.4g} CL {:.5f}", solver.time(), c.lift));
+        if (probe_history) {
+          std::vector<double> row{static_cast<double>(step), solver.time()};
+          for (const auto& w : probes.sample(solver)) row.insert(row.end(), {w[4], w[1], w[2], w[3]});
+          probe_history->row(row);
+        }
         const bool interrupted = core::interrupt_requested();
         if ((every > 0 && step % every == 0) || step == settings.steps || interrupted) {
           fields.add(solver, fmt::format("flow_{:06d}.vtu", step));

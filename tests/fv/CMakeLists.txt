@@ -23,3 +23,14 @@ bfsi_add_test(test_fv_low_mach_open
   SOURCES test_low_mach_open.cpp
   DEPS bfsi_fluid
   LABELS open)
+if(TARGET bfsi)
+  bfsi_add_test(test_fv_cases SOURCES test_fv_cases.cpp DEPS nlohmann_json::nlohmann_json LABELS verification)
+  target_compile_definitions(test_fv_cases PRIVATE BFSI_EXECUTABLE="$<TARGET_FILE:bfsi>")
+  add_dependencies(test_fv_cases bfsi)
+endif()
+if(TARGET bfsi)
+  bfsi_add_test(test_fv_schaefer_turek SOURCES test_schaefer_turek.cpp DEPS nlohmann_json::nlohmann_json
+                LABELS validation TIMEOUT 7200)
+  target_compile_definitions(test_fv_schaefer_turek PRIVATE BFSI_EXECUTABLE="$<TARGET_FILE:bfsi>")
+  add_dependencies(test_fv_schaefer_turek bfsi)
+endif()

@@ -165,6 +165,10 @@ void declare_schema(io::Schema& schema) {
   schema.add_integer("fluid.fv.output.monitor_interval", 10).range(1, 1000000).doc("Iterations between log lines");
   schema.add_integer("fluid.fv.output.field_interval", 0).range(0, 1000000)
       .doc("Unsteady: physical steps between VTU fields (0: only the last)");
+  schema.add_reals("fluid.fv.output.probes", {}).unit("m")
+      .doc("Points x, y, z (three numbers each) where the state is sampled: probes.csv per step, summary.json at the end");
+  schema.add_reals("fluid.fv.output.probe_line", {}).doc(
+      "A line of probes: x0, y0, z0, x1, y1, z1, n (n points from the first end to the second), added to probes");
   schema.add_integer("fluid.fv.output.checkpoint_interval", 0).range(0, 100000000)
       .doc("Unsteady: physical steps between checkpoints (checkpoint.bin; 0: only at the end)");
 

@@ -14,6 +14,7 @@ list(APPEND BFSI_FLUID_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/discretisation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/time_integrators.cpp
   ${CMAKE_CURRENT_LIST_DIR}/loads.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/probes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vtu.cpp
   ${CMAKE_CURRENT_LIST_DIR}/block_system.cpp
   ${CMAKE_CURRENT_LIST_DIR}/exact_riemann.cpp)
