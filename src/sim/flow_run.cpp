@@ -172,6 +172,7 @@ int run_flow(const io::Case& config, const io::RunFolder& folder, const FlowRunO
     const auto loads = solver.loads();
     const auto c = solver.coefficients(loads);
     summary["status"] = status;
+    if (status == "interrupted") summary["signal"] = core::interrupt_signal();
     summary["cells"] = m.n_cells();
     summary["cl"] = c.lift;
     summary["cd"] = c.drag;
@@ -262,7 +263,7 @@ int run_flow(const io::Case& config, const io::RunFolder& folder, const FlowRunO
     log->warn("interrupted by signal {} at t = {} s, step {}: fields, summary and {} written; continue with "
               "--restart {}",
               core::interrupt_signal(), solver.time(), solver.physical_steps(), kCheckpoint, folder.root().string());
-    return 1;
+    return 128 + core::interrupt_signal();  // the shell's code for a run stopped by a signal
   }
   return 0;
 }

@@ -17,8 +17,8 @@ struct FlowRunOptions {
 /// Runs the flow computation into `folder`: history.csv (appended to when continuing), wall.csv,
 /// summary.json (status completed / interrupted / diverged), fields/ (VTU, PVD) and checkpoint.bin
 /// (every fluid.fv.output.checkpoint_interval steps and at the end). On SIGINT or SIGTERM it finishes
-/// the current iteration, writes everything and returns 1; a diverging run writes its summary and
-/// throws. Returns 0 when the run completed.
+/// the current iteration, writes everything and returns 128 + the signal; a diverging run writes its
+/// summary and throws. Returns 0 when the run completed.
 int run_flow(const io::Case& config, const io::RunFolder& folder, const FlowRunOptions& options);
 
 }  // namespace bfsi::sim
