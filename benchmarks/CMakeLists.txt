@@ -1,4 +1,4 @@
-# Micro benchmarks (Google Benchmark): one executable per part, run by scripts/bench.sh.
+# Micro benchmarks (Google Benchmark): one executable per part, run as build/release/benchmarks/bench_*.
 file(GLOB bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)

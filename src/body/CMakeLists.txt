@@ -1,7 +1,4 @@
+# The flying body carries the strip models of structure/, the folder below it.
 bfsi_add_library(body
   SOURCES rigid_body.cpp flying_body.cpp body_schema.cpp
-  DEPS bfsi_io)
-# The strip models (structure/) sit below the body; strip_model.hpp is header-only until they land.
-if(TARGET bfsi_structure)
-  target_link_libraries(bfsi_body PUBLIC bfsi_structure)
-endif()
+  DEPS bfsi_structure bfsi_io)

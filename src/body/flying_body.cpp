@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/geometry.hpp"
 #include "core/strings.hpp"
 
 namespace bfsi::body {
@@ -19,9 +20,23 @@ Matrix2 rotation2(double angle) {
   r << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
   return r;
 }
-// k x v for a vector v in the plane.
-Vector2 perp(const Vector2& v) { return Vector2(-v.y(), v.x()); }
-double cross2(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+using core::cross2;
+using core::perp;
+
+/// Forward-difference Jacobian of f at x (f(x) = fx given), step h = relative_step max(|x|_inf, 1).
+template <class Function>
+Eigen::MatrixXd difference_jacobian(const Function& f, const Eigen::VectorXd& x, const Eigen::VectorXd& fx,
+                                    double relative_step) {
+  Eigen::MatrixXd jacobian(fx.size(), x.size());
+  const double h = relative_step * std::max(x.lpNorm<Eigen::Infinity>(), 1.0);
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    Eigen::VectorXd shifted = x;
+    shifted(i) += h;
+    jacobian.col(i) = (f(shifted) - fx) / h;
+  }
+  return jacobian;
+}
 
 structure::StripLoads zero_loads(const structure::StripModel& strip) {
   const std::size_t n = strip.stations().size();
@@ -76,6 +91,25 @@ Vector2 FlyingBody::moment_arm(const BodyState& state) const {
   return state.position.head<2>();
 }
 
+FlyingBody::StripRoot FlyingBody::strip_root(std::size_t j, const BodyState& state) const {
+  StripRoot root;
+  root.arm = rotation2(state.pitch) * clamps_[j].point;
+  root.rotation = rotation2(state.pitch + clamps_[j].direction);
+  root.position = moment_arm(state) + root.arm;
+  root.velocity = state.velocity.head<2>() + state.angular_velocity.z() * perp(root.arm);
+  return root;
+}
+
+structure::BaseMotion FlyingBody::base_motion(const StripRoot& root, const Vector2& cg_acceleration, double rate,
+                                              double alpha) const {
+  structure::BaseMotion base;
+  base.acceleration = root.rotation.transpose() *
+                      (cg_acceleration + alpha * perp(root.arm) - rate * rate * root.arm - body_.gravity().head<2>());
+  base.angular_velocity = rate;
+  base.angular_acceleration = alpha;
+  return base;
+}
+
 struct FlyingBody::Kinematics {
   BodyState state;
 };
@@ -122,24 +156,18 @@ void FlyingBody::start_accelerations() {
   const double epsilon = 1e-7;
   const Vector2 gravity = body_.gravity().head<2>();
   const double rate = s0.angular_velocity.z();
-  const Matrix2 body_rotation = rotation2(s0.pitch);
   const auto balance = [&](const Eigen::VectorXd& x) {
     const Vector2 cg_acceleration = n_unknowns_ == 3 ? Vector2(x(0), x(1)) : Vector2::Zero();
     const double alpha = x(n_unknowns_ - 1);
     Vector2 force = loads_n_.body.force.head<2>() + body_.properties().mass * gravity;
     double moment = loads_n_.body.moment.z();
     for (std::size_t j = 0; j < strips_.size(); ++j) {
-      const Vector2 arm = body_rotation * clamps_[j].point;
-      const Matrix2 root_rotation = rotation2(s0.pitch + clamps_[j].direction);
-      structure::BaseMotion base;
-      base.acceleration = root_rotation.transpose() * (cg_acceleration + alpha * perp(arm) - rate * rate * arm - gravity);
-      base.angular_velocity = rate;
-      base.angular_acceleration = alpha;
-      strips_[j]->solve(epsilon, root_frame_loads(j, s0, loads_n_), base);
+      const StripRoot root = strip_root(j, s0);
+      strips_[j]->solve(epsilon, root_frame_loads(j, s0, loads_n_), base_motion(root, cg_acceleration, rate, alpha));
       const structure::RootReaction reaction = strips_[j]->root_reaction();
-      const Vector2 reaction_force = root_rotation * reaction.force;
+      const Vector2 reaction_force = root.rotation * reaction.force;
       force += reaction_force;
-      moment += reaction.moment + cross2(arm, reaction_force);
+      moment += reaction.moment + cross2(root.arm, reaction_force);
     }
     Eigen::VectorXd balanced(n_unknowns_);
     if (n_unknowns_ == 3) balanced.head<2>() = force / body_.properties().mass;
@@ -152,14 +180,7 @@ void FlyingBody::start_accelerations() {
   x(n_unknowns_ - 1) = s0.angular_acceleration.z();
   for (int pass = 0; pass < 2; ++pass) {
     const Eigen::VectorXd r = balance(x);
-    Eigen::MatrixXd jacobian(n_unknowns_, n_unknowns_);
-    for (int i = 0; i < n_unknowns_; ++i) {
-      Eigen::VectorXd shifted = x;
-      const double h = 1e-3 * std::max(x.lpNorm<Eigen::Infinity>(), 1.0);
-      shifted(i) += h;
-      jacobian.col(i) = (balance(shifted) - r) / h;
-    }
-    x -= jacobian.partialPivLu().solve(r);
+    x -= difference_jacobian(balance, x, r, 1e-3).partialPivLu().solve(r);
   }
   const Vector3 linear = n_unknowns_ == 3 ? Vector3(x(0), x(1), 0.0) : Vector3::Zero();
   body_.set_accepted_accelerations(linear, Vector3(0.0, 0.0, x(n_unknowns_ - 1)));
@@ -214,37 +235,32 @@ FlyingBody::Resultants FlyingBody::external_resultants(const BodyState& state, c
   const double body_mass = body_.properties().mass;
   total.force = body_loads.force.head<2>() + body_mass * gravity;
   total.moment = body_loads.moment.z() + cross2(x, total.force);
-  const Matrix2 body_rotation = rotation2(state.pitch);
   for (std::size_t j = 0; j < strips_.size(); ++j) {
     const structure::StripModel& strip = *strips_[j];
-    const Vector2 root = x + body_rotation * clamps_[j].point;
-    const Matrix2 root_rotation = rotation2(state.pitch + clamps_[j].direction);
+    const StripRoot root = strip_root(j, state);
     const structure::RootReaction fluid =
         integrate_strip_loads(strip.stations(), strip.positions(), root_frame_loads(j, state, loads));
-    const Vector2 fluid_force = root_rotation * fluid.force;
+    const Vector2 fluid_force = root.rotation * fluid.force;
     const Vector2 weight = strip.mass() * gravity;
-    const Vector2 centre = root + root_rotation * strip.first_moment_of_mass() / strip.mass();
+    const Vector2 centre = root.position + root.rotation * strip.first_moment_of_mass() / strip.mass();
     total.force += fluid_force + weight;
-    total.moment += fluid.moment + cross2(root, fluid_force) + cross2(centre, weight);
+    total.moment += fluid.moment + cross2(root.position, fluid_force) + cross2(centre, weight);
   }
   return total;
 }
 
 Vector2 FlyingBody::strip_momentum(std::size_t j, const BodyState& state, double* angular_momentum_about_origin) const {
   const structure::StripModel& strip = *strips_[j];
-  const Matrix2 body_rotation = rotation2(state.pitch);
-  const Matrix2 root_rotation = rotation2(state.pitch + clamps_[j].direction);
+  const StripRoot root = strip_root(j, state);
   const double rate = state.angular_velocity.z();
-  const Vector2 arm = body_rotation * clamps_[j].point;
-  const Vector2 root = moment_arm(state) + arm;
-  const Vector2 root_velocity = root_rotation.transpose() * (state.velocity.head<2>() + rate * perp(arm));
+  const Vector2 root_velocity = root.rotation.transpose() * root.velocity;
   const Vector2 first_moment = strip.first_moment_of_mass();
   // P = m v_o + w k x S + p_rel; H_o = S x v_o + w J + h_rel (root frame, about the root)
   const Vector2 momentum_root = strip.mass() * root_velocity + rate * perp(first_moment) + strip.relative_linear_momentum();
   const double angular_root = cross2(first_moment, root_velocity) + rate * strip.moment_of_inertia_about_root() +
                               strip.relative_angular_momentum();
-  const Vector2 momentum = root_rotation * momentum_root;
-  *angular_momentum_about_origin = cross2(root, momentum) + angular_root;
+  const Vector2 momentum = root.rotation * momentum_root;
+  *angular_momentum_about_origin = cross2(root.position, momentum) + angular_root;
   return momentum;
 }
 
@@ -260,15 +276,13 @@ SystemInvariants FlyingBody::invariants_of(const BodyState& state) const {
   inv.angular_momentum = inertia * rate + body_mass * cross2(x, v);
   inv.kinetic_energy = 0.5 * body_mass * v.squaredNorm() + 0.5 * inertia * rate * rate;
   inv.potential_energy = -body_mass * gravity.dot(x);
-  const Matrix2 body_rotation = rotation2(state.pitch);
   for (std::size_t j = 0; j < strips_.size(); ++j) {
     const structure::StripModel& strip = *strips_[j];
     double angular = 0.0;
     inv.linear_momentum += strip_momentum(j, state, &angular);
     inv.angular_momentum += angular;
-    const Matrix2 root_rotation = rotation2(state.pitch + clamps_[j].direction);
-    const Vector2 arm = body_rotation * clamps_[j].point;
-    const Vector2 root_velocity = root_rotation.transpose() * (v + rate * perp(arm));
+    const StripRoot root = strip_root(j, state);
+    const Vector2 root_velocity = root.rotation.transpose() * root.velocity;
     const Vector2 first_moment = strip.first_moment_of_mass();
     // T = 1/2 m v_o^2 + v_o . (w k x S + p_rel) + 1/2 w^2 J + w h_rel + T_rel
     inv.kinetic_energy += 0.5 * strip.mass() * root_velocity.squaredNorm() +
@@ -276,8 +290,7 @@ SystemInvariants FlyingBody::invariants_of(const BodyState& state) const {
                           0.5 * rate * rate * strip.moment_of_inertia_about_root() +
                           rate * strip.relative_angular_momentum() + strip.relative_kinetic_energy();
     inv.strain_energy += strip.strain_energy();
-    const Vector2 root = x + arm;
-    inv.potential_energy -= gravity.dot(strip.mass() * root + root_rotation * first_moment);
+    inv.potential_energy -= gravity.dot(strip.mass() * root.position + root.rotation * first_moment);
   }
   return inv;
 }
@@ -286,20 +299,11 @@ Eigen::VectorXd FlyingBody::evaluate(const Eigen::VectorXd& accelerations, doubl
   const Kinematics k = kinematics_from(accelerations, dt);
   const BodyState& s0 = body_.accepted_state();
   const BodyState& s1 = k.state;
-  const Vector2 gravity = body_.gravity().head<2>();
   const double rate = s1.angular_velocity.z();
   const double alpha = s1.angular_acceleration.z();
-  const Matrix2 body_rotation = rotation2(s1.pitch);
   for (std::size_t j = 0; j < strips_.size(); ++j) {
-    const Vector2 arm = body_rotation * clamps_[j].point;
-    // a_root = a_cg + alpha k x c - w^2 c; a uniform weight field acts on the strip as a base
-    // acceleration of -g (equivalence), so the strip model never needs its mass distribution here.
-    const Vector2 root_acceleration = s1.acceleration.head<2>() + alpha * perp(arm) - rate * rate * arm;
-    structure::BaseMotion base;
-    base.acceleration = rotation2(s1.pitch + clamps_[j].direction).transpose() * (root_acceleration - gravity);
-    base.angular_velocity = rate;
-    base.angular_acceleration = alpha;
-    strips_[j]->solve(dt, root_frame_loads(j, s1, loads), base);
+    const StripRoot root = strip_root(j, s1);
+    strips_[j]->solve(dt, root_frame_loads(j, s1, loads), base_motion(root, s1.acceleration.head<2>(), rate, alpha));
   }
   const Resultants external = external_resultants(s1, loads);
   Vector2 strips_momentum = Vector2::Zero();
@@ -357,7 +361,6 @@ void FlyingBody::solve(double dt, const FlyingBodyLoads& loads_in) {
   };
   Eigen::VectorXd residual = residual_of(x);
   double relative = size_of(residual, x);
-  Eigen::MatrixXd jacobian;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool have_jacobian = false;
   int iteration = 0;
@@ -373,15 +376,7 @@ void FlyingBody::solve(double dt, const FlyingBodyLoads& loads_in) {
     }
     if (!have_jacobian || relative > 0.25 * previous) {
       // Finite-difference Jacobian of the residual (the strips respond affinely to accelerations).
-      jacobian.resize(n_unknowns_, n_unknowns_);
-      const double scale = std::max(x.lpNorm<Eigen::Infinity>(), 1.0);
-      for (int i = 0; i < n_unknowns_; ++i) {
-        Eigen::VectorXd shifted = x;
-        const double h = 1e-6 * scale;
-        shifted(i) += h;
-        jacobian.col(i) = (residual_of(shifted) - residual) / h;
-      }
-      lu.compute(jacobian);
+      lu.compute(difference_jacobian(residual_of, x, residual, 1e-6));
       have_jacobian = true;
     }
     x -= lu.solve(residual);

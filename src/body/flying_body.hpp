@@ -99,6 +99,19 @@ private:
   void start_accelerations();
   Vector2 moment_arm(const BodyState& state) const;
   Vector2 strip_momentum(std::size_t j, const BodyState& state, double* angular_momentum_about_origin) const;
+  /// Where strip j's root is and how it moves in `state` (every function that needs it asks here).
+  struct StripRoot {
+    Vector2 arm;        ///< c: from the CG to the root, inertial axes
+    Matrix2 rotation;   ///< root frame -> inertial axes
+    Vector2 position;   ///< the root about the moment origin (moment_arm + c)
+    Vector2 velocity;   ///< inertial root velocity v + w k x c
+  };
+  StripRoot strip_root(std::size_t j, const BodyState& state) const;
+  /// The base motion strip j feels in its root frame for CG acceleration `cg_acceleration` and
+  /// angular acceleration `alpha`: a_root = a + alpha k x c - w^2 c, less g (a uniform weight acts
+  /// as a base acceleration -g, so the strip model never needs its mass distribution for it).
+  structure::BaseMotion base_motion(const StripRoot& root, const Vector2& cg_acceleration, double rate,
+                                    double alpha) const;
 
   RigidBody body_;
   std::vector<Clamp> clamps_;

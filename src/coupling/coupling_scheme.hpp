@@ -95,7 +95,6 @@ public:
   const CouplingSettings& settings() const { return settings_; }
 
 private:
-  struct Scaled;
   void check_data(const DataMap& values, const DataMap& reference, const std::string& who) const;
   DataMap merge(const DataMap& a, const DataMap& b) const;
 

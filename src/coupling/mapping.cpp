@@ -7,12 +7,13 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/geometry.hpp"
 
 namespace bfsi::coupling {
 namespace {
 
-Vector2 perp(const Vector2& v) { return Vector2(-v.y(), v.x()); }
-double cross2(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+using core::cross2;
+using core::perp;
 
 }  // namespace
 

@@ -7,12 +7,13 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/geometry.hpp"
 
 namespace bfsi::structure {
 
 namespace {
 
-double cross2(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+using core::cross2;
 
 // The value at station j of an optional per-station load (empty: zero).
 double at(const std::vector<double>& values, std::size_t j) { return values.empty() ? 0.0 : values[j]; }

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/geometry.hpp"
 #include "core/log.hpp"
 #include "structure/cantilever_modes.hpp"
 
@@ -16,9 +17,9 @@ namespace bfsi::structure {
 
 namespace {
 
-double cross2(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+using core::cross2;
+using core::perp;
 // k x u
-Vector2 perp(const Vector2& u) { return Vector2(-u.y(), u.x()); }
 double at(const std::vector<double>& values, std::size_t j) { return values.empty() ? 0.0 : values[j]; }
 
 std::vector<double> blend(const std::vector<double>& a, const std::vector<double>& b, double wa, double wb) {

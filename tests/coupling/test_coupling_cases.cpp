@@ -5,12 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "../support/bfsi_process.hpp"
 
 namespace {
 
@@ -24,11 +23,12 @@ struct CaseRun {
 CaseRun run(const std::string& case_file, const std::string& name, const std::string& overrides) {
   const auto out = kScratch / name;
   std::filesystem::remove_all(out);
-  const std::string command = std::string(BFSI_EXECUTABLE) + " --quiet run " + BFSI_SOURCE_DIR + "/cases/" +
-                              case_file + " --out " + out.string() + " " + overrides + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
+  std::filesystem::create_directories(kScratch);
+  const auto process = bfsi::testing::run_process(
+      BFSI_EXECUTABLE, "--quiet run " + std::string(BFSI_SOURCE_DIR) + "/cases/" + case_file + " --out " + out.string() + " " + overrides,
+      kScratch / (name + ".err"));
   CaseRun result;
-  result.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  result.code = process.code;
   std::ifstream in(out / "summary.json");
   if (in) result.summary = nlohmann::json::parse(in);
   return result;

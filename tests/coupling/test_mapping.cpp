@@ -6,12 +6,13 @@
 #include <random>
 
 #include "body/flying_body.hpp"
+#include "core/geometry.hpp"
 #include "coupling/mapping.hpp"
 
 namespace bfsi::coupling {
 namespace {
 
-double cross2(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+using core::cross2;
 
 struct Strip {
   std::vector<Vector2> stations;
