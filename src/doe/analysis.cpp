@@ -186,6 +186,38 @@ DesignData read_design_data(const io::CsvTable& table, const AnalysisOptions& op
   return data;
 }
 
+namespace {
+
+/// The observations of a design: one row per response value (a run with r repeats gives r rows).
+struct Observations {
+  Matrix coded, natural;
+  Vector y;
+};
+
+Observations stack_repeats(const DesignData& data) {
+  Observations obs;
+  Eigen::Index n = 0;
+  for (const auto& values : data.repeats) n += static_cast<Eigen::Index>(values.size());
+  if (data.repeats.size() != static_cast<std::size_t>(data.y.size()) || n == data.y.size()) {
+    return {data.coded, data.natural, data.y};
+  }
+  obs.coded.resize(n, data.coded.cols());
+  obs.natural.resize(n, data.natural.cols());
+  obs.y.resize(n);
+  Eigen::Index row = 0;
+  for (Eigen::Index run = 0; run < data.y.size(); ++run) {
+    for (const double value : data.repeats[static_cast<std::size_t>(run)]) {
+      obs.coded.row(row) = data.coded.row(run);
+      obs.natural.row(row) = data.natural.row(run);
+      obs.y(row) = value;
+      ++row;
+    }
+  }
+  return obs;
+}
+
+}  // namespace
+
 Analysis analyze(const io::CsvTable& table, const AnalysisOptions& options) {
   return analyze(read_design_data(table, options), options);
 }
@@ -199,26 +231,29 @@ Analysis analyze(DesignData data, const AnalysisOptions& options) {
   std::vector<std::string> names;
   for (const auto& f : data.factors) names.push_back(f.name);
   const Model model = Model::parse(options.model, names);
+  // Every observation enters the fit: with repeat columns each run gives one row per repeat, so the
+  // residual splits into lack of fit and pure error (the spread of the repeats about their mean).
+  const Observations obs = stack_repeats(data);
   if (options.backward) {
-    a.fit = backward_elimination(model, data.coded, data.y, data.factors, options.alpha_out, options.hierarchical,
+    a.fit = backward_elimination(model, obs.coded, obs.y, data.factors, options.alpha_out, options.hierarchical,
                                  a.eliminated);
   } else {
-    a.fit = fit_model(model, data.coded, data.y, data.factors);
+    a.fit = fit_model(model, obs.coded, obs.y, data.factors);
   }
-  a.two_level = is_two_level(data.coded);
+  a.two_level = is_two_level(obs.coded);
   if (a.two_level) a.effects = two_level_effects(a.fit, options.alpha, a.lenth);
   a.contributions = contributions(a.fit);
-  if (options.fit_summary) a.fit_summary = fit_summary(data.coded, data.y, names, options.alpha);
+  if (options.fit_summary) a.fit_summary = fit_summary(obs.coded, obs.y, names, options.alpha);
   // Means per level and per pair of levels, for factors with few levels.
   std::vector<std::vector<double>> levels;
-  for (Eigen::Index j = 0; j < data.natural.cols(); ++j) levels.push_back(distinct_levels(data.natural.col(j)));
+  for (Eigen::Index j = 0; j < obs.natural.cols(); ++j) levels.push_back(distinct_levels(obs.natural.col(j)));
   for (std::size_t j = 0; j < levels.size(); ++j) {
     if (levels[j].size() > 7) continue;
     LevelMeans m{data.factors[j].name, levels[j], std::vector<double>(levels[j].size(), 0.0)};
     std::vector<int> count(levels[j].size(), 0);
-    for (Eigen::Index i = 0; i < data.y.size(); ++i) {
-      const std::size_t l = level_index(levels[j], data.natural(i, static_cast<Eigen::Index>(j)));
-      m.means[l] += data.y(i);
+    for (Eigen::Index i = 0; i < obs.y.size(); ++i) {
+      const std::size_t l = level_index(levels[j], obs.natural(i, static_cast<Eigen::Index>(j)));
+      m.means[l] += obs.y(i);
       ++count[l];
     }
     for (std::size_t l = 0; l < m.means.size(); ++l) m.means[l] /= count[l];
@@ -231,12 +266,12 @@ Analysis analyze(DesignData data, const AnalysisOptions& options) {
           data.factors[p].name, data.factors[q].name, levels[p], levels[q],
           Matrix::Zero(static_cast<Eigen::Index>(levels[p].size()), static_cast<Eigen::Index>(levels[q].size()))};
       Matrix count = Matrix::Zero(im.means.rows(), im.means.cols());
-      for (Eigen::Index i = 0; i < data.y.size(); ++i) {
+      for (Eigen::Index i = 0; i < obs.y.size(); ++i) {
         const auto la =
-            static_cast<Eigen::Index>(level_index(levels[p], data.natural(i, static_cast<Eigen::Index>(p))));
+            static_cast<Eigen::Index>(level_index(levels[p], obs.natural(i, static_cast<Eigen::Index>(p))));
         const auto lb =
-            static_cast<Eigen::Index>(level_index(levels[q], data.natural(i, static_cast<Eigen::Index>(q))));
-        im.means(la, lb) += data.y(i);
+            static_cast<Eigen::Index>(level_index(levels[q], obs.natural(i, static_cast<Eigen::Index>(q))));
+        im.means(la, lb) += obs.y(i);
         count(la, lb) += 1.0;
       }
       for (Eigen::Index r = 0; r < im.means.rows(); ++r) {
@@ -245,6 +280,26 @@ Analysis analyze(DesignData data, const AnalysisOptions& options) {
       }
       a.interactions.push_back(std::move(im));
     }
+  }
+  if (!options.categorical.empty()) {
+    std::vector<std::string> chosen;
+    std::vector<Eigen::Index> columns;
+    const bool all = options.categorical.size() == 1 && options.categorical.front() == "all";
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      if (all || std::find(options.categorical.begin(), options.categorical.end(), names[j]) != options.categorical.end()) {
+        chosen.push_back(names[j]);
+        columns.push_back(static_cast<Eigen::Index>(j));
+      }
+    }
+    for (const auto& name : options.categorical) {
+      if (!all && std::find(names.begin(), names.end(), name) == names.end()) {
+        throw core::InputError(fmt::format("--categorical {}: not a factor{}", name,
+                                           core::did_you_mean(core::closest_match(name, names))));
+      }
+    }
+    Matrix settings(obs.natural.rows(), static_cast<Eigen::Index>(columns.size()));
+    for (std::size_t c = 0; c < columns.size(); ++c) settings.col(static_cast<Eigen::Index>(c)) = obs.natural.col(columns[c]);
+    a.glm = fit_general_linear_model(settings, obs.y, chosen);
   }
   if (options.sn)
     a.taguchi =
@@ -376,6 +431,21 @@ nlohmann::json to_json(const Analysis& a) {
                       {"anova", anova_json(t.anova)},
                       {"percent", t.percent}};
   }
+  doc["general_linear_model"] = nullptr;
+  if (a.glm) {
+    const auto& g = *a.glm;
+    json factors = json::array();
+    for (const auto& f : g.factors) {
+      factors.push_back({{"factor", f.name},
+                         {"levels", f.levels},
+                         {"counts", f.counts},
+                         {"fitted_means", f.fitted_means},
+                         {"effects", f.effects}});
+    }
+    doc["general_linear_model"] = {{"n_obs", g.n_obs},        {"grand_mean", g.grand_mean}, {"r2", g.r2},
+                                   {"adj_r2", g.adj_r2},      {"s", g.s},                   {"anova", anova_json(g.anova)},
+                                   {"factors", factors}};
+  }
   return doc;
 }
 
@@ -491,6 +561,20 @@ std::string to_text(const Analysis& a) {
     out += fmt::format("  optimum (largest S/N): {}\n  predicted S/N at the optimum {} dB, predicted mean {}\n",
                        optimum, cell(tg.predicted_sn, 5), cell(tg.predicted_mean, 5));
     out += "ANOVA on S/N\n" + anova_text(tg.anova, &tg.percent);
+  }
+  if (a.glm) {
+    const auto& g = *a.glm;
+    out += fmt::format("\ngeneral linear model, categorical factors (main effects, {} observations)\n", g.n_obs);
+    out += anova_text(g.anova);
+    out += fmt::format("  R2 = {}, adjusted R2 = {}, s = {}\n", cell(g.r2, 5), cell(g.adj_r2, 5), cell(g.s, 5));
+    TextTable t({"factor", "level", "n", "fitted mean", "effect"});
+    for (const auto& f : g.factors) {
+      for (std::size_t l = 0; l < f.levels.size(); ++l) {
+        t.row({l == 0 ? f.name : "", cell(f.levels[l]), std::to_string(f.counts[l]), cell(f.fitted_means[l], 5),
+               cell(f.effects[l], 5)});
+      }
+    }
+    out += "least-squares level means\n" + t.str();
   }
   return out;
 }

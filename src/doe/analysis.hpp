@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "doe/effects.hpp"
+#include "doe/general_linear_model.hpp"
 #include "doe/model_selection.hpp"
 #include "doe/regression.hpp"
 #include "doe/signal_to_noise.hpp"
@@ -32,6 +33,9 @@ struct AnalysisOptions {
   double sn_target = 0.0;         ///< y0 of nominal-target
   std::vector<std::string> pool;  ///< factors pooled into the error of the ANOVA on S/N
   bool fit_summary = true;        ///< compare mean, linear, 2FI, quadratic, cubic
+  /// Factors analysed as categorical ("all": every factor): a general linear model of their level
+  /// means (main effects) beside the polynomial fit.
+  std::vector<std::string> categorical;
 };
 
 /// The factor settings and responses read from a table.
@@ -76,6 +80,7 @@ struct Analysis {
   std::vector<LevelMeans> main_effects;  ///< factors with at most 7 distinct levels
   std::vector<InteractionMeans> interactions;
   std::optional<TaguchiResult> taguchi;
+  std::optional<GeneralLinearModel> glm;  ///< the categorical factors (options.categorical)
 };
 
 /// Analyses a table of runs (the library entry of `bfsi doe analyze`; a campaign calls it on its results).

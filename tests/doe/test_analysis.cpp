@@ -341,5 +341,107 @@ TEST(Analysis, RoundTripFromADesignTableWithAFailedRun) {
   EXPECT_THROW(analyze(data, analysis_options), core::InputError);
 }
 
+TEST(Analysis, RepeatColumnsAreFittedAsObservations) {
+  // Montgomery's Example 6.1 again, as a table of 4 runs with the 3 replicates in three columns
+  // (the layout of a Taguchi analysis with --repeats): the fit must use all 12 observations and give
+  // the book's ANOVA, with pure error from the spread of the repeats and a lack-of-fit test.
+  const io::CsvTable table({"A", "B", "y1", "y2", "y3"}, {{"-1", "-1", "28", "25", "27"},
+                                                         {"1", "-1", "36", "32", "32"},
+                                                         {"-1", "1", "18", "19", "23"},
+                                                         {"1", "1", "31", "30", "29"}},
+                           "repeats.csv");
+  AnalysisOptions options;
+  options.response = "y1";
+  options.repeats = {"y2", "y3"};
+  options.factors = letters(2);
+  options.model = "2fi";
+  const Analysis a = analyze(table, options);
+  EXPECT_EQ(a.fit.n_obs, 12u);
+  EXPECT_NEAR(a.fit.anova_row("A")->ss, 208.333, 1e-3);
+  EXPECT_NEAR(a.fit.anova_row("B")->ss, 75.0, 1e-9);
+  EXPECT_NEAR(a.fit.anova_row("Residual")->ss, 31.333, 1e-3);
+  EXPECT_EQ(a.fit.df_residual, 8.0);
+  EXPECT_NEAR(a.fit.anova_row("A")->p, 0.0001, 0.00005);
+  options.model = "linear";
+  const Analysis linear = analyze(table, options);
+  ASSERT_NE(linear.fit.anova_row("Lack of fit"), nullptr);
+  EXPECT_NEAR(linear.fit.anova_row("Lack of fit")->ss, 8.333, 1e-3);
+  EXPECT_EQ(linear.fit.anova_row("Pure error")->df, 8.0);
+  // The main-effect means are over every observation: A at -1 is (28+25+27+18+19+23)/6.
+  ASSERT_FALSE(a.main_effects.empty());
+  EXPECT_NEAR(a.main_effects[0].means[0], 140.0 / 6.0, 1e-12);
+}
+
+TEST(Analysis, CategoricalFactorsGetAGeneralLinearModelOfTheirLevelMeans) {
+  // A Taguchi L9 of three 3-level factors with three repeats per run, the response not linear in the
+  // level values (level 2 of A is the worst). As categorical factors the model fits each level mean:
+  // in a balanced orthogonal array the fitted means are the raw level means and the adjusted SS of a
+  // factor is sum_l n_l (mean_l - grand mean)^2.
+  const int l9[9][3] = {{1, 1, 1}, {1, 2, 2}, {1, 3, 3}, {2, 1, 2}, {2, 2, 3}, {2, 3, 1}, {3, 1, 3}, {3, 2, 1}, {3, 3, 2}};
+  const double a_effect[3] = {0.0, 5.0, 1.0}, b_effect[3] = {0.0, 1.0, 2.0}, c_effect[3] = {0.3, 0.0, 0.1};
+  const double noise[3] = {-0.2, 0.05, 0.15};
+  std::vector<std::vector<std::string>> rows;
+  std::vector<double> all;
+  for (int r = 0; r < 9; ++r) {
+    std::vector<std::string> row = {std::to_string(l9[r][0]), std::to_string(l9[r][1]), std::to_string(l9[r][2])};
+    for (int k = 0; k < 3; ++k) {
+      const double y = 10.0 + a_effect[l9[r][0] - 1] + b_effect[l9[r][1] - 1] + c_effect[l9[r][2] - 1] +
+                       noise[k] * (1 + r % 3);
+      row.push_back(core::format_number(y));
+      all.push_back(y);
+    }
+    rows.push_back(row);
+  }
+  const io::CsvTable table({"A", "B", "C", "y1", "y2", "y3"}, rows, "l9.csv");
+  AnalysisOptions options;
+  options.response = "y1";
+  options.repeats = {"y2", "y3"};
+  options.factors = {parse_factor("A=1,2,3"), parse_factor("B=1,2,3"), parse_factor("C=1,2,3")};
+  options.model = "linear";
+  options.categorical = {"all"};
+  const Analysis a = analyze(table, options);
+  ASSERT_TRUE(a.glm.has_value());
+  const GeneralLinearModel& g = *a.glm;
+  EXPECT_EQ(g.n_obs, 27u);
+  double grand = 0.0;
+  for (double y : all) grand += y;
+  grand /= 27.0;
+  EXPECT_NEAR(g.grand_mean, grand, 1e-12);
+  for (int j = 0; j < 3; ++j) {
+    double ss = 0.0;
+    for (int level = 1; level <= 3; ++level) {
+      double sum = 0.0;
+      int count = 0;
+      for (int r = 0; r < 9; ++r) {
+        if (l9[r][j] != level) continue;
+        for (int k = 0; k < 3; ++k) sum += all[static_cast<std::size_t>(3 * r + k)];
+        count += 3;
+      }
+      const double mean = sum / count;
+      EXPECT_NEAR(g.factors[static_cast<std::size_t>(j)].fitted_means[static_cast<std::size_t>(level - 1)], mean, 1e-10);
+      ss += count * (mean - grand) * (mean - grand);
+    }
+    EXPECT_EQ(g.anova[static_cast<std::size_t>(j)].df, 2.0);
+    EXPECT_NEAR(g.anova[static_cast<std::size_t>(j)].ss, ss, 1e-9);
+  }
+  // 27 observations - 7 parameters = 20 residual df: 18 of pure error (9 settings) and 2 of lack of fit.
+  EXPECT_EQ(g.df_residual, 20.0);
+  const auto row = [&](const std::string& source) {
+    for (const auto& r : g.anova) {
+      if (r.source == source) return r;
+    }
+    ADD_FAILURE() << "no ANOVA row " << source;
+    return AnovaRow{};
+  };
+  EXPECT_EQ(row("Pure error").df, 18.0);
+  EXPECT_EQ(row("Lack of fit").df, 2.0);
+  // A's level 2 is far off the line through levels 1 and 3: categorical A explains what linear A cannot.
+  EXPECT_GT(row("A").ss, 5.0 * a.fit.anova_row("A")->ss);
+  EXPECT_NE(to_text(a).find("general linear model"), std::string::npos);
+  EXPECT_TRUE(to_json(a)["general_linear_model"].is_object());
+  options.categorical = {"Q"};
+  EXPECT_THROW(analyze(table, options), core::InputError);
+}
+
 }  // namespace
 }  // namespace bfsi::doe
