@@ -2,7 +2,7 @@ configure_file(version.hpp.in ${PROJECT_BINARY_DIR}/generated/version.hpp @ONLY)
 # Every subcommand lives in its own cmd_<name>.cpp and registers itself from main.cpp.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 bfsi_add_library(cli
-  SOURCES schemas.cpp batch.cpp study.cpp campaign.cpp ${command_sources}
+  SOURCES schemas.cpp file_kind.cpp batch.cpp study.cpp campaign.cpp ${command_sources}
   DEPS CLI11::CLI11)
 # The CLI sits on top: it links every library that exists.
 foreach(layer IN LISTS BFSI_LAYERS)

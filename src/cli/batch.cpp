@@ -50,7 +50,10 @@ std::string last_error_line(const std::filesystem::path& file) {
 }
 
 pid_t spawn(const std::filesystem::path& exe, const BatchJob& job) {
+  // The folder belongs to the batch and holds no finished run of this job (those are skipped): an
+  // interrupted or failed earlier attempt is cleared so that its results cannot mix with the new run's.
   std::error_code ec;
+  std::filesystem::remove_all(job.folder, ec);
   std::filesystem::create_directories(job.folder, ec);
   std::vector<std::string> args = {exe.string(), "--quiet", "run", job.case_file, "--out", job.folder.string()};
   for (const auto& o : job.overrides) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "cli/batch.hpp"
+#include "cli/file_kind.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/strings.hpp"
@@ -80,6 +81,7 @@ io::Schema campaign_schema() {
 int run_campaign(const std::string& file, const std::vector<std::string>& overrides, const std::string& out,
                  int jobs) {
   auto log = core::logger("campaign");
+  require_file_kind(file, "campaign", "bfsi doe run");
   const io::Case campaign = campaign_schema().load_file(file, overrides);
   const io::Schema case_schema = sim::case_schema();
   const auto dir = std::filesystem::path(file).parent_path();
@@ -194,10 +196,15 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
     io::write_atomic(folder / "analysis.txt", doe::to_text(analysis));
     io::write_json(folder / "analysis.json", doe::to_json(analysis));
     const auto charts = report::write_doe_charts(analysis, folder);
-    page += fmt::format("## {}\n\nR^2 = {:.4f}, adjusted R^2 = {:.4f}. Full analysis: `analysis/{}/analysis.txt`.\n\n",
-                        name, analysis.fit.r2, analysis.fit.adj_r2, name);
+    // A saturated model (as many terms as runs) leaves no residual degree of freedom: no adjusted R^2.
+    const std::string adjusted =
+        analysis.fit.df_residual > 0 ? core::format_significant(analysis.fit.adj_r2, 4) : "n/a (saturated model)";
+    page += fmt::format("## {}\n\nR^2 = {}, adjusted R^2 = {}. Full analysis: `analysis/{}/analysis.txt`.\n\n", name,
+                        core::format_significant(analysis.fit.r2, 4), adjusted, name);
     page += "| term | coefficient (coded) |\n|---|---|\n";
-    for (const auto& c : analysis.fit.coefficients) page += fmt::format("| {} | {:.6g} |\n", c.term, c.estimate);
+    for (const auto& c : analysis.fit.coefficients) {
+      page += fmt::format("| {} | {} |\n", c.term, core::format_significant(c.estimate, 4));
+    }
     page += "\n";
     for (const auto& chart : charts) {
       if (chart.extension() == ".png") {
@@ -214,7 +221,7 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
       const double simulated = response_of(results[i], name);
       const double error = std::isfinite(simulated) && simulated != 0 ? 100.0 * (predicted - simulated) / simulated : std::nan("");
       check_rows.push_back({batch[i].folder.filename().string(), name, core::format_number(simulated),
-                            core::format_number(predicted), std::isfinite(error) ? fmt::format("{:.2f}", error) : ""});
+                            core::format_number(predicted), std::isfinite(error) ? core::format_number(error) : ""});
       checks.push_back({{"run", batch[i].folder.filename().string()}, {"simulated", simulated}, {"predicted", predicted},
                         {"error_percent", error}});
     }
@@ -224,7 +231,13 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
     io::write_atomic(root / "checks.csv",
                      io::CsvTable({"run", "response", "simulated", "predicted", "error_percent"}, check_rows).to_csv());
     page += "## Model against simulation\n\n| run | response | simulated | model | error % |\n|---|---|---|---|---|\n";
-    for (const auto& r : check_rows) page += fmt::format("| {} |\n", fmt::join(r, " | "));
+    for (const auto& r : check_rows) {
+      const auto number = [](const std::string& text) {
+        return text.empty() ? std::string("n/a") : core::format_significant(std::stod(text), 4);
+      };
+      page += fmt::format("| {} | {} | {} | {} | {} |\n", r[0], r[1], number(r[2]), number(r[3]),
+                          r[4].empty() ? std::string("n/a") : fmt::format("{:+.2f}", std::stod(r[4])));
+    }
   }
   io::write_json(root / "summary.json", summary);
   io::write_atomic(root / "report.md", page);

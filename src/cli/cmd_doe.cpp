@@ -60,6 +60,7 @@ struct ModelInput {
   std::vector<std::string> responses;
   std::vector<std::string> repeats;
   std::vector<std::string> pool;
+  std::vector<std::string> categorical;
   std::string model = "2fi";
   std::vector<std::string> factors;
   std::string factors_file;
@@ -77,11 +78,14 @@ void add_model_options(CLI::App* command, ModelInput& in, bool data_required) {
   command->add_option("-r,--response", in.responses, "Response column(s)")->delimiter(',');
   command->add_option("-m,--model", in.model, "linear | 2fi | quadratic | cubic | full | terms such as \"L+W+L:W\"")
       ->capture_default_str();
-  command->add_option("-f,--factors", in.factors,
+  command->add_option("-f,--factors,--factor", in.factors,
                       "Factor columns: NAME, NAME=LOW:HIGH, NAME=LOW:HIGH:log or NAME=V1,V2,... (unit: NAME[m]=...)");
   command->add_option("--factors-file", in.factors_file,
                       "TOML file of [[factor]] tables (name, unit, low, high, levels, coding)");
   command->add_flag("--coded", in.coded, "The factor columns of DATA hold coded values");
+  command->add_option("--categorical", in.categorical,
+                      "Factors taken as categorical (or 'all'): a general linear model of their level means")
+      ->delimiter(',');
   command->add_flag("--backward", in.backward, "Hierarchical backward elimination of the model terms");
   command->add_option("--alpha", in.alpha, "Significance level")->capture_default_str();
   command->add_option("--alpha-out", in.alpha_out, "p-value above which --backward removes a term")
@@ -94,6 +98,7 @@ doe::AnalysisOptions analysis_options(const ModelInput& in, const std::string& r
   options.response = response;
   options.repeats = in.repeats;
   options.pool = in.pool;
+  options.categorical = in.categorical;
   options.model = in.model;
   options.factors = gather_factors(in.factors, in.factors_file);
   options.coded_input = in.coded;
@@ -146,7 +151,7 @@ void add_design(CLI::App* doe_app, Action& action) {
   auto o = std::make_shared<Options>();
   command->add_option("-t,--type", o->spec.type, fmt::format("Design type: {}", fmt::join(doe::design_types(), ", ")))
       ->required();
-  command->add_option("-f,--factors", o->factors,
+  command->add_option("-f,--factors,--factor", o->factors,
                       "Factors: NAME=LOW:HIGH, NAME=LOW:HIGH:log, NAME=V1,V2,... (unit: NAME[m]=...)");
   command->add_option("--factors-file", o->factors_file, "TOML file of [[factor]] tables");
   command->add_option("-k,--n-factors", o->k, "Without --factors: this many coded factors A, B, C, ...");

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "cli/file_kind.hpp"
 #include "cli/schemas.hpp"
 #include "core/log.hpp"
 #include "core/progress.hpp"
@@ -42,6 +43,7 @@ void write_wall_table(const fluid::fv::Solver& solver, const std::filesystem::pa
 }
 
 int run_flow(const std::string& file, const std::vector<std::string>& overrides, const std::string& out) {
+  require_flow_case(file, overrides);  // a case with [mesh] and [fluid.fv], before anything is written
   const io::Case config = load_any_case(file, overrides);
   const fluid::fv::Settings settings = fluid::fv::settings_from_case(config);
   const io::RunFolder folder(io::default_run_folder(file, out), config);

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "cli/file_kind.hpp"
 #include "cli/schemas.hpp"
 #include "core/log.hpp"
 #include "fluid/fv/vtu.hpp"
@@ -24,6 +25,7 @@ void add_mesh_command(CLI::App& app, Globals& globals, Action& action) {
   command->add_option("--vtu", *vtu, "Also write the mesh (cell volumes) as VTU here");
   command->callback([&globals, &action, file, json, vtu] {
     action = [&globals, file, json, vtu] {
+      require_case_sections(*file, globals.overrides, {"mesh"}, "bfsi mesh");
       const io::Case config = load_any_case(*file, globals.overrides);
       const mesh::Mesh m(mesh::mesh_data_from_case(config));
       const mesh::QualityReport report = mesh::assess_quality(m);

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "cli/commands.hpp"
+#include "cli/file_kind.hpp"
 #include "cli/schemas.hpp"
 #include "core/log.hpp"
 #include "io/files.hpp"
@@ -20,10 +21,13 @@ namespace bfsi::cli {
 namespace {
 
 int run_modes(const std::string& file, const std::vector<std::string>& overrides, const std::string& out) {
+  require_case_sections(file, overrides, {"strip"}, "bfsi modes");
   const io::Case config = load_any_case(file, overrides);
   const structure::StripConfig strip = structure::strip_config_from_case(config);
+  const auto root = io::default_run_folder(file, out);
+  io::check_run_folder(root);
   const structure::ModeSet modes = structure::compute_modes(strip);
-  const io::RunFolder folder(io::default_run_folder(file, out), config);
+  const io::RunFolder folder(root, config);
   auto log = core::logger("strip");
   log->info("{}: {} modes of the strip ({}, model {}) -> {}", file, modes.n_modes(), modes.source,
             structure::to_string(strip.model), folder.root().string());

@@ -5,7 +5,9 @@
 #include <chrono>
 
 #include "cli/commands.hpp"
+#include "cli/file_kind.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/log.hpp"
 #include "io/files.hpp"
 #include "io/run_folder.hpp"
@@ -17,10 +19,16 @@
 namespace bfsi::cli {
 
 int run_case(const std::string& file, const std::vector<std::string>& overrides, const std::string& out) {
+  require_file_kind(file, "case", "bfsi run");
   const io::Case config = sim::case_schema().load_file(file, overrides);
   if (!config.contains("case.scenario")) throw core::InputError(file + ": this build of bfsi has no scenario to run");
   const sim::Scenario& scenario = sim::find_scenario(config.string("case.scenario"));
-  const io::RunFolder folder(io::default_run_folder(file, out), config);
+  // Everything is checked before the run folder is made: a bad case leaves no folder behind and an
+  // earlier run's folder untouched.
+  const auto root = io::default_run_folder(file, out);
+  io::check_run_folder(root);
+  if (scenario.validate) scenario.validate(config);
+  const io::RunFolder folder(root, config);
   auto log = core::logger("run");
   log->info("{}: scenario {} -> {}", file, scenario.name, folder.root().string());
 
@@ -33,6 +41,7 @@ int run_case(const std::string& file, const std::vector<std::string>& overrides,
   summary["overrides"] = overrides;
   const auto start = std::chrono::steady_clock::now();
   const auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  core::install_interrupt_handlers();
   try {
     summary["responses"] = scenario.run(config, folder);
     summary["status"] = "ok";
@@ -45,6 +54,16 @@ int run_case(const std::string& file, const std::vector<std::string>& overrides,
     throw;
   }
   summary["wall_time_s"] = wall();
+  if (const int signal = core::interrupt_signal(); signal != 0) {
+    // Stopped by SIGINT / SIGTERM after a whole step: the summary says so, its responses cover the
+    // steps done, and the exit code is the shell's 128 + signal.
+    summary["status"] = "interrupted";
+    summary["signal"] = signal;
+    io::write_json(folder.file("summary.json"), summary);
+    report::write_run_report(folder.root());
+    log->warn("interrupted by signal {} after {} s; summary.json is marked interrupted", signal, wall());
+    return 128 + signal;
+  }
   io::write_json(folder.file("summary.json"), summary);
   const auto report = report::write_run_report(folder.root());
   log->info("done in {:.3f} s: {}", wall(), report.string());

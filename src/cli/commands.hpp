@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "io/run_folder.hpp"
+
 namespace bfsi::cli {
 
 /// What a subcommand leaves for main() to run once parsing has succeeded. It returns the exit code.
@@ -17,6 +19,7 @@ using Action = std::function<int()>;
 struct Globals {
   std::vector<std::string> overrides;  ///< --set key=value
   std::string out;                     ///< --out DIR
+  bool force = false;                  ///< --force: replace the earlier run in the run folder
 };
 
 /// Runs one case file (with --set overrides) into a run folder (--out, or the default); returns the
@@ -33,8 +36,12 @@ inline CLI::App* add_case_command(CLI::App& app, Globals& globals, Action& actio
   command->add_option("CASE", *file, case_help)->required();
   command->add_option("--set", globals.overrides, "Override a key: --set " + set_example + " (repeatable)");
   command->add_option("--out", globals.out, "Run folder (default out/<case file name>)");
+  command->add_flag("--force", globals.force, "Replace the results of an earlier run in the run folder");
   command->callback([&globals, &action, file, runner] {
-    action = [&globals, file, runner] { return runner(*file, globals.overrides, globals.out); };
+    action = [&globals, file, runner] {
+      io::set_existing_run_policy(globals.force ? io::ExistingRun::replace : io::ExistingRun::refuse);
+      return runner(*file, globals.overrides, globals.out);
+    };
   });
   return command;
 }

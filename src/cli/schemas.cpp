@@ -6,12 +6,11 @@
 #include "core/error.hpp"
 #include "core/strings.hpp"
 #include "cli/campaign.hpp"
+#include "cli/file_kind.hpp"
 #include "cli/study.hpp"
 #include "doe/factor.hpp"
 #include "doe/surrogate.hpp"
 #include "sim/case_schema.hpp"
-
-#include <toml++/toml.h>
 
 namespace bfsi::cli {
 
@@ -29,25 +28,9 @@ io::Schema schema_for(const std::string& kind) {
                                      core::did_you_mean(guess)));
 }
 
-namespace {
-
-/// The kind a file's top-level tables say it is: "study" if it has [study], else "case". A file
-/// that does not parse is a "case": its loader reports the syntax error.
-std::string kind_of(const std::string& file) {
-  try {
-    const toml::table root = toml::parse_file(file);
-    for (const auto& name : file_kinds()) {
-      if (name != "case" && root.contains(name)) return name;
-    }
-  } catch (const std::exception&) {
-  }
-  return "case";
-}
-
-}  // namespace
 
 io::Case load_any_case(const std::string& file, const std::vector<std::string>& overrides) {
-  return schema_for(kind_of(file)).load_file(file, overrides);
+  return schema_for(file_kind(file)).load_file(file, overrides);
 }
 
 std::string resolved_kind(const io::Case& loaded) {

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "cli/batch.hpp"
+#include "cli/file_kind.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/strings.hpp"
@@ -31,6 +32,7 @@ io::Schema study_schema() {
 
 int run_study(const std::string& file, const std::vector<std::string>& overrides, const std::string& out, int jobs) {
   auto log = core::logger("study");
+  require_file_kind(file, "study", "bfsi study");
   const io::Case study = study_schema().load_file(file, overrides);
   const auto study_dir = std::filesystem::path(file).parent_path();
   const std::string base = (study_dir / study.string("study.base")).lexically_normal().string();
@@ -78,7 +80,14 @@ int run_study(const std::string& file, const std::vector<std::string>& overrides
   page += "| " + fmt::format("{}", fmt::join(header, " | ")) + " |\n|" + std::string() ;
   for (std::size_t i = 0; i < header.size(); ++i) page += "---|";
   page += "\n";
-  for (const auto& row : rows) page += "| " + fmt::format("{}", fmt::join(row, " | ")) + " |\n";
+  for (const auto& row : rows) {
+    // The page shows 4 significant digits; results.csv keeps every digit.
+    std::vector<std::string> shown = row;
+    for (std::size_t c = 2; c < shown.size(); ++c) {
+      if (!shown[c].empty()) shown[c] = core::format_significant(std::stod(shown[c]), 4);
+    }
+    page += "| " + fmt::format("{}", fmt::join(shown, " | ")) + " |\n";
+  }
   for (const auto& column : study.strings("study.plots")) {
     report::write_overlay(folders, legend, column, fmt::format("{} for each {}", column, key),
                           root / "plots" / (column + "_overlay"));

@@ -27,4 +27,8 @@ std::string trim(std::string_view text);
 /// Formats a double with the shortest representation that reads back exactly.
 std::string format_number(double value);
 
+/// Formats a double for people (reports, tables): `digits` significant digits, trailing zeros
+/// dropped (10.005655977 -> "10.01" with 4), "n/a" for NaN.
+std::string format_significant(double value, int digits = 4);
+
 }  // namespace bfsi::core

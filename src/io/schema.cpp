@@ -6,9 +6,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <iterator>
+#include <limits>
+#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -271,26 +275,99 @@ std::vector<std::string> all_names(const Schema& schema) {
   return names;
 }
 
-[[noreturn]] void unknown(const Schema& schema, const std::string& location, const std::string& path, bool is_table) {
-  const auto names = all_names(schema);
-  auto guess = core::closest_match(path, names);
-  if (!guess) {
-    // A misspelled section makes every key inside it far from the full path: match the last part too.
-    const auto dot = path.rfind('.');
-    const std::string leaf = dot == std::string::npos ? path : path.substr(dot + 1);
-    std::vector<std::string> leaves;
-    for (const auto& name : names) leaves.push_back(name.substr(name.rfind('.') == std::string::npos ? 0 : name.rfind('.') + 1));
-    if (const auto leaf_guess = core::closest_match(leaf, leaves)) {
-      for (std::size_t i = 0; i < names.size(); ++i) {
-        if (leaves[i] == *leaf_guess) {
-          guess = names[i];
-          break;
-        }
-      }
+/// The words of a dotted key, split at '.' and '_', with the abbreviations users type for the
+/// words bfsi spells out ("dt" is a time step).
+std::vector<std::string> key_words(const std::string& path) {
+  static const std::map<std::string, std::vector<std::string>> abbreviations = {
+      {"dt", {"time", "step"}},   {"tend", {"end", "time"}}, {"tmax", {"end", "time"}},
+      {"nsteps", {"steps"}},      {"len", {"length"}},       {"rho", {"density"}},
+      {"ma", {"mach"}},
+  };
+  std::vector<std::string> words;
+  std::string word;
+  const auto flush = [&] {
+    if (word.empty()) return;
+    std::string lower = word;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const auto it = abbreviations.find(lower);
+    if (it != abbreviations.end()) {
+      words.insert(words.end(), it->second.begin(), it->second.end());
+    } else {
+      words.push_back(lower);
+    }
+    word.clear();
+  };
+  for (const char c : path) {
+    if (c == '.' || c == '_') {
+      flush();
+    } else {
+      word += c;
     }
   }
+  flush();
+  std::sort(words.begin(), words.end());
+  words.erase(std::unique(words.begin(), words.end()), words.end());
+  return words;
+}
+
+std::string leaf_of(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+std::string section_of(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? std::string() : path.substr(0, dot);
+}
+
+/// The key a user most likely meant by the unknown `path`: a typo of a whole key (edit distance);
+/// else the key sharing most words with it (its last component and its section, abbreviations
+/// expanded: "time.dt" -> simulation.time_step), preferring sections the file already uses
+/// (`used`) and fewer extra words; a close last component alone counts only if it is not tiny.
+std::optional<std::string> suggest_key(const std::string& path, const std::vector<std::string>& names,
+                                       const std::set<std::string>& used) {
+  if (auto guess = core::closest_match(path, names)) return guess;
+  const auto query = key_words(path);
+  const std::string leaf = leaf_of(path);
+  std::optional<std::string> best;
+  int best_score = std::numeric_limits<int>::min();
+  for (const auto& name : names) {
+    const auto words = key_words(name);
+    std::vector<std::string> shared;
+    std::set_intersection(query.begin(), query.end(), words.begin(), words.end(), std::back_inserter(shared));
+    const std::string candidate_leaf = leaf_of(name);
+    const bool leaf_close = leaf.size() >= 3 && core::closest_match(leaf, std::span(&candidate_leaf, 1)).has_value();
+    if (shared.empty() && !leaf_close) continue;
+    const int extra = static_cast<int>(words.size() - shared.size());
+    const int score = 10 * static_cast<int>(shared.size()) + (leaf_close ? 5 : 0) +
+                      (used.count(section_of(name)) > 0 ? 3 : 0) - extra;
+    if (score > best_score) {
+      best_score = score;
+      best = name;
+    }
+  }
+  return best;
+}
+
+[[noreturn]] void unknown(const Schema& schema, const std::string& location, const std::string& path, bool is_table,
+                          const std::set<std::string>& used = {}) {
+  // An unknown key is most likely a misspelt key, an unknown table a misspelt section.
+  std::vector<std::string> names;
+  if (is_table) {
+    names = all_names(schema);
+  } else {
+    for (const auto& key : schema.keys()) names.push_back(key.path);
+  }
+  const auto guess = suggest_key(path, names, used);
   throw InputError(fmt::format("{}: unknown {} '{}'{}", location, is_table ? "section" : "key", path,
                                core::did_you_mean(guess)));
+}
+
+/// The sections of the keys set so far, for suggest_key.
+std::set<std::string> used_sections(const std::map<std::string, int>& lines) {
+  std::set<std::string> used;
+  for (const auto& [path, line] : lines) used.insert(section_of(path));
+  return used;
 }
 
 }  // namespace
@@ -324,7 +401,7 @@ void read_table(const Schema& schema, const std::string& source, const toml::tab
         read_table(schema, source, *node.as_table(), path, values, tables, lines, nested);
         continue;
       }
-      unknown(schema, where(source, node), path, node.is_table());
+      unknown(schema, where(source, node), path, node.is_table(), used_sections(lines));
     }
     lines[path] = static_cast<int>(node.source().begin.line);
     if (spec->type == ValueType::table_array) {
@@ -408,7 +485,7 @@ Case Schema::load_text(const std::string& text, const std::string& source, std::
     const std::string path = core::trim(assignment.substr(0, equal));
     const std::string raw = core::trim(assignment.substr(equal + 1));
     const KeySpec* spec = find(path);
-    if (spec == nullptr) unknown(*this, origin, path, false);
+    if (spec == nullptr) unknown(*this, origin, path, false, used_sections(result.lines_));
     if (spec->type == ValueType::table_array) {
       throw InputError(fmt::format("{}: {} is an array of tables and cannot be set with --set", origin, path));
     }
@@ -428,8 +505,11 @@ Case Schema::load_text(const std::string& text, const std::string& source, std::
     result.lines_[path] = 0;
   }
   check_required(*this, source, result.values_, result.lines_);
+  for (const auto& check : checks_) check(result);
   return result;
 }
+
+void Schema::add_check(std::function<void(const Case&)> check) { checks_.push_back(std::move(check)); }
 
 // ---- Case access -------------------------------------------------------------------------------
 

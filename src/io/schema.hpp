@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -81,6 +82,10 @@ public:
   /// An array of tables ([[path]] in TOML), each validated by `element`.
   KeyBuilder add_table_array(const std::string& path, Schema element);
 
+  /// A check across keys (a step count from end_time and time_step, ...), run on every loaded case
+  /// after its overrides: it throws core::InputError naming the keys, their values and the fix.
+  void add_check(std::function<void(const Case&)> check);
+
   const KeySpec* find(const std::string& path) const;
   const std::vector<KeySpec>& keys() const { return keys_; }
   const std::vector<std::pair<std::string, std::string>>& sections() const { return sections_; }
@@ -100,6 +105,7 @@ private:
   KeyBuilder add(const std::string& path, ValueType type, std::optional<Value> default_value);
   std::vector<KeySpec> keys_;
   std::vector<std::pair<std::string, std::string>> sections_;
+  std::vector<std::function<void(const Case&)>> checks_;
 };
 
 /// A validated case: every key of its schema with its value (set in the file or the default).

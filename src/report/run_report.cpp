@@ -5,6 +5,7 @@
 
 #include <map>
 
+#include "core/strings.hpp"
 #include "io/files.hpp"
 #include "report/plot.hpp"
 
@@ -83,7 +84,11 @@ std::filesystem::path write_run_report(const std::filesystem::path& run_folder) 
     if (summary.contains("responses") && summary["responses"].is_object()) {
       page += "| response | value |\n|---|---|\n";
       for (const auto& [key, value] : summary["responses"].items()) {
-        if (value.is_number()) page += fmt::format("| {} | {:.6g} |\n", key, value.get<double>());
+        if (value.is_number_integer()) {
+          page += fmt::format("| {} | {} |\n", key, value.get<long long>());
+        } else if (value.is_number()) {
+          page += fmt::format("| {} | {} |\n", key, core::format_significant(value.get<double>(), 4));
+        }
       }
       page += "\n";
     }

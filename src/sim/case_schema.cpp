@@ -1,6 +1,11 @@
 // The schema of a simulation case file, composed from the keys each part of bfsi declares.
 #include "sim/case_schema.hpp"
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/strings.hpp"
+
 #include "body/body_schema.hpp"
 #include "coupling/coupling_schema.hpp"
 #include "fluid/fluid_schema.hpp"
@@ -30,6 +35,21 @@ io::Schema case_schema() {
   mesh::declare_schema(schema);
   coupling::declare_schema(schema);
   declare_capsule_schema(schema);
+  // A step count that overflows or runs for days is a unit slip: an error before any run starts.
+  declare_step_count_check(schema, "simulation.end_time", "simulation.time_step");
+  declare_step_count_check(schema, "vacuum.end_time", "vacuum.time_step");
+  declare_step_count_check(schema, "added_mass.end_time", "added_mass.time_step");
+  // Responses come from t >= analysis_start: a window past the end would leave them all empty.
+  schema.add_check([](const io::Case& config) {
+    const double start = config.real("simulation.analysis_start"), end = config.real("simulation.end_time");
+    if (start >= end) {
+      throw core::InputError(config.describe(
+          "simulation.analysis_start",
+          fmt::format("the analysed window from {} s to simulation.end_time = {} s is empty, so every response "
+                      "would be; set analysis_start below end_time",
+                      core::format_number(start), core::format_number(end))));
+    }
+  });
   return schema;
 }
 

@@ -24,9 +24,11 @@ Oscillation analyse_oscillation(const std::vector<double>& t, const std::vector<
   Oscillation result;
   for (double v : y) result.max_abs = std::max(result.max_abs, std::abs(v));
   const auto first = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), t_start) - t.begin());
+  for (std::size_t i = first; i < y.size(); ++i) result.peak_abs = std::max(result.peak_abs, std::abs(y[i]));
   if (t.size() < first + 3) return result;
 
   std::vector<double> peak_times, peaks, valleys, extremum_times;
+  double peak_abs = 0.0;
   for (std::size_t i = std::max<std::size_t>(first, 1); i + 1 < y.size(); ++i) {
     const bool is_max = y[i] > y[i - 1] && y[i] >= y[i + 1];
     const bool is_min = y[i] < y[i - 1] && y[i] <= y[i + 1];
@@ -34,6 +36,7 @@ Oscillation analyse_oscillation(const std::vector<double>& t, const std::vector<
     const auto [offset, value] = parabola_vertex(y[i - 1], y[i], y[i + 1]);
     const double step = 0.5 * (t[i + 1] - t[i - 1]);
     extremum_times.push_back(t[i] + offset * step);
+    peak_abs = std::max(peak_abs, std::abs(value));
     if (is_max) {
       peak_times.push_back(t[i] + offset * step);
       peaks.push_back(value);
@@ -41,6 +44,7 @@ Oscillation analyse_oscillation(const std::vector<double>& t, const std::vector<
       valleys.push_back(value);
     }
   }
+  if (!extremum_times.empty()) result.peak_abs = peak_abs;
   double area = 0.0;
   for (std::size_t i = first; i + 1 < t.size(); ++i) area += 0.5 * (y[i] + y[i + 1]) * (t[i + 1] - t[i]);
   const double span = t.back() - t[first];

@@ -7,7 +7,11 @@ namespace bfsi::sim {
 
 /// What an oscillating signal did over a run.
 struct Oscillation {
-  double max_abs = 0.0;     ///< largest |y| over the whole run
+  double max_abs = 0.0;     ///< largest |y| over the whole run, the initial value included
+  /// Largest |extremum| (maximum or minimum, parabolic fit) in the analysed window: the peak angle
+  /// of the free oscillation after the release transient; without an extremum there, the largest |y|
+  /// in the window.
+  double peak_abs = 0.0;
   double amplitude = 0.0;   ///< half the mean peak-to-valley swing over the analysed window
   double frequency = 0.0;   ///< 1 / (2 x mean interval between successive extrema) (Hz); 0 if fewer than 2
   double mean = 0.0;        ///< mean of y over the analysed window (trapezoidal)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/log.hpp"
 #include "core/progress.hpp"
 #include "core/strings.hpp"
@@ -17,12 +18,21 @@
 namespace bfsi::sim {
 namespace {
 
+void validate_added_mass(const io::Case& config) {
+  step_count(config, "added_mass.end_time", "added_mass.time_step");
+  const coupling::AddedMassProblem problem = coupling::added_mass_problem_from_case(config);
+  coupling::IncompressibleFluid fluid(problem);
+  coupling::PanelStructure structure(problem);
+  coupling::CouplingScheme scheme(coupling::settings_from_case(config), fluid, structure);
+  scheme.initialize();  // checks the convergence measures against the participants' data
+}
+
 nlohmann::json run_added_mass(const io::Case& config, const io::RunFolder& folder) {
   auto log = core::logger("added_mass");
   const coupling::AddedMassProblem problem = coupling::added_mass_problem_from_case(config);
   const coupling::CouplingSettings settings = coupling::settings_from_case(config);
   const double dt = config.real("added_mass.time_step");
-  const long n_steps = std::lround(config.real("added_mass.end_time") / dt);
+  const long n_steps = step_count(config, "added_mass.end_time", "added_mass.time_step");
 
   coupling::IncompressibleFluid fluid(problem);
   coupling::PanelStructure structure(problem);
@@ -64,6 +74,7 @@ nlohmann::json run_added_mass(const io::Case& config, const io::RunFolder& folde
     history.row({t, x(middle), monolithic.displacement()(middle), difference, scheme.data().at("force")(middle),
                  static_cast<double>(report.iterations)});
     progress.update(static_cast<std::size_t>(n));
+    if (core::interrupt_requested()) break;  // SIGINT / SIGTERM: the step is complete, stop here
   }
   progress.finish();
   nlohmann::json responses;
@@ -84,7 +95,7 @@ Scenario added_mass_scenario() {
   return Scenario{"added_mass",
                   "Coupling model problem: spring-mass panels on an incompressible fluid, weak or strong coupling vs "
                   "the monolithic solution",
-                  run_added_mass};
+                  run_added_mass, validate_added_mass};
 }
 
 }  // namespace bfsi::sim

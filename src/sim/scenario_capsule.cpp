@@ -8,8 +8,11 @@
 #include <numbers>
 
 #include "body/body_schema.hpp"
+#include "core/geometry.hpp"
+#include "core/interrupt.hpp"
 #include "core/log.hpp"
 #include "core/progress.hpp"
+#include "core/strings.hpp"
 #include "coupling/coupling_schema.hpp"
 #include "coupling/coupling_scheme.hpp"
 #include "fluid/fluid_schema.hpp"
@@ -24,38 +27,66 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-double cross(const Vector2& a, const Vector2& b) { return a.x() * b.y() - a.y() * b.x(); }
+using core::cross2;
 
 /// Running sums of the coefficients, for their means over the analysed window.
 struct Means {
   double c_a = 0, c_n = 0, c_m = 0, c_a_total = 0, c_n_total = 0, c_m_total = 0, weight = 0;
 };
 
+/// The models of one capsule run, built from the case: every input error of the case is thrown
+/// here, before anything is written.
+struct CapsuleModels {
+  explicit CapsuleModels(const io::Case& config)
+      : strips(make_strips(config)),
+        flying(body::flying_body_from_case(config, std::move(strips.models))),
+        fluid_model(fluid::make_fluid_model(config, config.real("body.cg_from_nose"))),
+        solid_side(flying),
+        fluid_side(*fluid_model, strips.widths, strips.stations, solid_side.start()),
+        scheme(coupling::settings_from_case(config), fluid_side, solid_side) {
+    scheme.initialize(0.0);
+  }
+
+  struct Strips {
+    std::vector<std::unique_ptr<structure::StripModel>> models;
+    std::vector<double> widths;
+    std::vector<std::vector<double>> stations;
+  };
+  static Strips make_strips(const io::Case& config) {
+    Strips s;
+    if (config.boolean("capsule.with_strip")) {
+      s.models.push_back(structure::make_strip_model(structure::strip_config_from_case(config)));
+      s.widths.push_back(config.real("strip.width"));
+      s.stations.push_back(s.models.back()->stations());
+    }
+    return s;
+  }
+
+  Strips strips;  ///< widths and stations; the models move into `flying`
+  body::FlyingBody flying;
+  std::unique_ptr<fluid::FluidModel> fluid_model;
+  coupling::FlyingBodyParticipant solid_side;
+  FluidParticipant fluid_side;
+  coupling::CouplingScheme scheme;
+};
+
+void validate_capsule(const io::Case& config) {
+  step_count(config, "simulation.end_time", "simulation.time_step");
+  const CapsuleModels models(config);
+}
+
 nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) {
   auto log = core::logger("capsule");
-  const bool with_strip = config.boolean("capsule.with_strip");
-  const double cg_from_nose = config.real("body.cg_from_nose");
-
-  std::vector<std::unique_ptr<structure::StripModel>> strips;
-  std::vector<double> widths;
-  std::vector<std::vector<double>> stations;
-  if (with_strip) {
-    strips.push_back(structure::make_strip_model(structure::strip_config_from_case(config)));
-    widths.push_back(config.real("strip.width"));
-    stations.push_back(strips.back()->stations());
-  }
-  body::FlyingBody flying = body::flying_body_from_case(config, std::move(strips));
-  const auto fluid = fluid::make_fluid_model(config, cg_from_nose);
-
-  coupling::FlyingBodyParticipant solid_side(flying);
-  FluidParticipant fluid_side(*fluid, widths, stations, solid_side.start());
-  coupling::CouplingScheme scheme(coupling::settings_from_case(config), fluid_side, solid_side);
-  scheme.initialize(0.0);
+  CapsuleModels models(config);
+  body::FlyingBody& flying = models.flying;
+  const auto& fluid = models.fluid_model;
+  FluidParticipant& fluid_side = models.fluid_side;
+  coupling::CouplingScheme& scheme = models.scheme;
+  const auto& stations = models.strips.stations;
   scheme.write_statistics(folder.file("coupling.csv"));
 
   const double dt = config.real("simulation.time_step");
-  const double end_time = config.real("simulation.end_time");
-  const auto n_steps = static_cast<long>(std::llround(end_time / dt));
+  const long n_steps = step_count(config, "simulation.end_time", "simulation.time_step");
   const long output_every = config.integer("simulation.output_every");
   const double analysis_start = config.real("simulation.analysis_start");
   const auto n_snapshots = config.integer("simulation.snapshots");
@@ -87,7 +118,7 @@ nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) 
       const Vector2 arm = flying.root_position(0) - state.position.head<2>();
       axial = -reaction.force.dot(nose);  // aft positive, as the body's C_A
       normal = reaction.force.dot(up);
-      strip_moment = reaction.moment + cross(arm, reaction.force);  // Eq. 19, about the CG
+      strip_moment = reaction.moment + cross2(arm, reaction.force);  // Eq. 19, about the CG
       tip = flying.strip(0).positions().back().y();
       max_tip = std::max(max_tip, std::abs(tip));
     }
@@ -130,18 +161,24 @@ nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) 
   };
 
   record(0, 0);
+  long steps_done = 0;
   for (long step = 1; step <= n_steps; ++step) {
     const coupling::StepReport report = scheme.advance(dt);
     record(step, report.iterations);
+    steps_done = step;
     progress.update(static_cast<std::size_t>(step),
                     fmt::format("pitch {:+.2f} deg, {} it", pitch_deg.back(), report.iterations));
+    if (core::interrupt_requested()) break;  // SIGINT / SIGTERM: the step is complete, stop here
   }
   progress.finish();
 
   const Oscillation pitch = analyse_oscillation(times, pitch_deg, analysis_start);
   const double w = std::max(means.weight, 1.0);
   nlohmann::json responses = {
-      {"theta_max_deg", pitch.max_abs},
+      // The paper's "maximum oscillation angle": the largest peak of the free oscillation from
+      // analysis_start on (docs/model.md). The whole-history maximum is mostly the initial angle.
+      {"theta_max_deg", pitch.peak_abs},
+      {"theta_max_history_deg", pitch.max_abs},
       {"theta_amplitude_deg", pitch.amplitude},
       {"theta_mean_deg", pitch.mean},
       {"theta_final_deg", pitch_deg.back()},
@@ -156,9 +193,10 @@ nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) 
       {"mean_c_m_total", means.c_m_total / w},
       {"strip_tip_amplitude_m", max_tip},
       {"coupling", scheme.totals()},
+      {"steps", steps_done},
   };
-  log->info("max |pitch| {:.3f} deg, amplitude {:.3f} deg, frequency {:.3f} Hz", pitch.max_abs, pitch.amplitude,
-            pitch.frequency);
+  log->info("peak |pitch| {:.3f} deg from t = {} s (whole history {:.3f} deg), amplitude {:.3f} deg, frequency {:.3f} Hz",
+            pitch.peak_abs, core::format_number(analysis_start), pitch.max_abs, pitch.amplitude, pitch.frequency);
   return responses;
 }
 
@@ -177,7 +215,8 @@ void declare_capsule_schema(io::Schema& schema) {
 }
 
 Scenario capsule_scenario() {
-  return {"capsule", "A body pitching about its CG in a free stream, with or without a strip", run_capsule};
+  return {"capsule", "A body pitching about its CG in a free stream, with or without a strip", run_capsule,
+          validate_capsule};
 }
 
 }  // namespace bfsi::sim

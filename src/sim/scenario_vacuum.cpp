@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "body/body_schema.hpp"
+#include "core/interrupt.hpp"
 #include "core/log.hpp"
 #include "core/progress.hpp"
 #include "io/files.hpp"
@@ -14,19 +15,28 @@
 namespace bfsi::sim {
 namespace {
 
-nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
-  auto log = core::logger("vacuum");
+body::FlyingBody build_flyer(const io::Case& config) {
   const auto& clamps = config.tables("body.clamp");
   const std::size_t n_strips =
       clamps.empty() ? static_cast<std::size_t>(config.integer("vacuum.strips")) : clamps.size();
   std::vector<std::unique_ptr<structure::StripModel>> strips;
   const structure::StripConfig strip_config = structure::strip_config_from_case(config);
   for (std::size_t j = 0; j < n_strips; ++j) strips.push_back(structure::make_strip_model(strip_config));
-  body::FlyingBody flyer = body::flying_body_from_case(config, std::move(strips));
+  return body::flying_body_from_case(config, std::move(strips));
+}
+
+void validate_vacuum(const io::Case& config) {
+  step_count(config, "vacuum.end_time", "vacuum.time_step");
+  build_flyer(config);
+}
+
+nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
+  auto log = core::logger("vacuum");
+  body::FlyingBody flyer = build_flyer(config);
   const bool free_flight = flyer.body().motion() == body::BodyMotion::planar;
 
   const double dt = config.real("vacuum.time_step");
-  const long n_steps = std::lround(config.real("vacuum.end_time") / dt);
+  const long n_steps = step_count(config, "vacuum.end_time", "vacuum.time_step");
   const long output_every = config.integer("vacuum.output_every");
   io::CsvWriter history(folder.file("history.csv"),
                         {"t", "pitch", "rate", "x", "y", "vx", "vy", "linear_momentum_x", "linear_momentum_y",
@@ -45,6 +55,7 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
   double drift_linear = 0.0, drift_angular = 0.0, drift_energy = 0.0, max_tip = 0.0, max_pitch = 0.0;
   long newton_total = 0;
   core::Progress progress("vacuum", static_cast<std::size_t>(n_steps));
+  long steps_done = n_steps;
   for (long n = 1; n <= n_steps; ++n) {
     flyer.solve(dt, body::FlyingBodyLoads{});
     flyer.accept();
@@ -64,12 +75,17 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
     newton_total += flyer.last_iterations();
     if (n % output_every == 0 || n == n_steps) write(t);
     progress.update(static_cast<std::size_t>(n));
+    if (core::interrupt_requested()) {  // SIGINT / SIGTERM: the step is complete, stop here
+      if (n % output_every != 0 && n != n_steps) write(t);
+      steps_done = n;
+      break;
+    }
   }
   progress.finish();
   log->info("momentum drift: angular {:.2e}{}, energy {:.2e} over {} steps", drift_angular,
             free_flight ? fmt::format(", linear {:.2e}", drift_linear) : std::string(), drift_energy, n_steps);
   nlohmann::json responses;
-  responses["steps"] = n_steps;
+  responses["steps"] = steps_done;
   responses["strips"] = flyer.n_strips();
   responses["angular_momentum_drift"] = drift_angular;
   if (free_flight) responses["linear_momentum_drift"] = drift_linear;
@@ -77,7 +93,8 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
   responses["max_abs_pitch_rad"] = max_pitch;
   responses["final_pitch_rate"] = flyer.body().state().pitch_rate();
   responses["max_tip_deflection_m"] = max_tip;
-  responses["newton_iterations_mean"] = n_steps > 0 ? static_cast<double>(newton_total) / static_cast<double>(n_steps) : 0.0;
+  responses["newton_iterations_mean"] =
+      steps_done > 0 ? static_cast<double>(newton_total) / static_cast<double>(steps_done) : 0.0;
   return responses;
 }
 
@@ -86,7 +103,7 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
 Scenario vacuum_scenario() {
   return Scenario{"vacuum",
                   "Flying body with strips in vacuum, started with a pitch rate: momentum and energy conservation",
-                  run_vacuum};
+                  run_vacuum, validate_vacuum};
 }
 
 }  // namespace bfsi::sim

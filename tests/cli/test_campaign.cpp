@@ -3,9 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -13,9 +10,8 @@
 #include <fstream>
 #include <thread>
 
+#include "../support/bfsi_process.hpp"
 #include "io/files.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -32,7 +28,7 @@ fs::path scratch(const std::string& name) {
 fs::path write_campaign(const fs::path& dir, const std::string& factor_b, const std::string& extra = "") {
   const std::string base = std::string(BFSI_SOURCE_DIR) + "/cases/capsule/with_strip.toml";
   std::ofstream(dir / "campaign.toml") << "[campaign]\nbase = \"" << base << "\"\n"
-                                       << "set = [\"simulation.end_time=0.3\"]\nresponses = [\"theta_max_deg\"]\n"
+                                       << "set = [\"simulation.end_time=0.3\", \"simulation.analysis_start=0.1\"]\nresponses = [\"theta_max_deg\"]\n"
                                        << "model = \"linear\"\nnominal = false\n" << extra
                                        << "[[campaign.factor]]\nname = \"L\"\nkey = \"strip.length\"\nlow = 0.36\nhigh = 0.54\n"
                                        << factor_b;
@@ -40,31 +36,12 @@ fs::path write_campaign(const fs::path& dir, const std::string& factor_b, const 
 }
 
 pid_t spawn(const std::vector<std::string>& arguments, const fs::path& output) {
-  std::vector<std::string> args = {BFSI_EXECUTABLE};
-  args.insert(args.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attributes, 0);  // its own process group, so that it dies with its runs
-  pid_t pid = 0;
-  EXPECT_EQ(posix_spawn(&pid, BFSI_EXECUTABLE, &actions, &attributes, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attributes);
+  const pid_t pid = bfsi::testing::start_process(BFSI_EXECUTABLE, arguments, output);
+  EXPECT_GT(pid, 0);
   return pid;
 }
 
-int wait_for(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
+int wait_for(pid_t pid) { return bfsi::testing::wait_process(pid); }
 
 std::string slurp(const fs::path& path) {
   std::ifstream in(path);

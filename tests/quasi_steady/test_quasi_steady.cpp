@@ -44,7 +44,8 @@ TEST(CoefficientTable, InterpolatesAndUsesSymmetry) {
   EXPECT_THROW(CoefficientTable({10, 0}, {0.4}, {1, 2}, true, "bad"), core::InputError);
 }
 
-TEST(QuasiSteady, DefaultsReproduceTable1BodyAloneAt10Degrees) {
+// Consistency with the calibration, not validation: the default tables are built from Table 1.
+TEST(QuasiSteady, CalibrationReadsBackTable1BodyAloneAt10Degrees) {
   const QuasiSteady model(default_config());
   const Vector3 c = model.body_coefficients(10 * kDeg);
   EXPECT_NEAR(c[0], 1.04, 1e-12);  // C_A
@@ -97,7 +98,19 @@ TEST(QuasiSteady, AlignedStripFeelsOnlyDragAlongItself) {
     EXPECT_LT(loads[i].x(), 0.0);  // pulls the strip aft, away from the body
     drag -= 0.5 * (loads[i].x() + loads[i + 1].x()) * (strip.stations[i + 1] - strip.stations[i]);
   }
-  // The strip raises the axial coefficient by about the paper's Table 1 increment, 1.35 - 1.04.
+  EXPECT_GT(drag, 0.0);
+}
+
+TEST(QuasiSteady, CalibratedFlutterDragGivesTheTable1Increment) {
+  // Consistency with the calibration, not validation: fluid.strip.flutter_drag is chosen so that the
+  // strip along the flow raises the axial coefficient by Table 1's increment, 1.35 - 1.04.
+  const QuasiSteady model(default_config());
+  const StripState strip = straight_strip(0.45, 0.02, 46, std::numbers::pi);
+  const auto loads = model.strip_loads(strip);
+  double drag = 0.0;
+  for (std::size_t i = 0; i + 1 < strip.stations.size(); ++i) {
+    drag -= 0.5 * (loads[i].x() + loads[i + 1].x()) * (strip.stations[i + 1] - strip.stations[i]);
+  }
   const double delta_ca = drag / (model.dynamic_pressure() * 7.853981633974483e-3);
   EXPECT_NEAR(delta_ca, 0.31, 0.01);
 }

@@ -23,7 +23,7 @@ nlohmann::json run(const std::string& case_name, const std::vector<std::string>&
   std::string tag = case_name;
   for (const auto& o : overrides) tag += "_" + o;
   for (char& c : tag) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  const io::RunFolder folder(std::filesystem::temp_directory_path() / "bfsi_trends" / tag, config);
+  const io::RunFolder folder(std::filesystem::temp_directory_path() / "bfsi_trends" / tag, config, io::ExistingRun::replace);
   return find_scenario("capsule").run(config, folder);
 }
 
@@ -39,12 +39,12 @@ TEST(CapsuleTrends, BodyAloneDiverges) {
 TEST(CapsuleTrends, StripKeepsTheOscillationBoundedAboutASmallAngle) {
   // Figs. 15-16: with the strip the body oscillates about a small angle, its amplitude not growing.
   const auto r = run("with_strip.toml", {});
-  EXPECT_LE(response(r, "theta_max_deg"), 10.5);  // started at 10 degrees
+  EXPECT_LE(response(r, "theta_max_history_deg"), 10.5);  // started at 10 degrees, never beyond
+  EXPECT_LT(response(r, "theta_max_deg"), 10.0);          // the peaks after the release transient
   EXPECT_LT(std::abs(response(r, "theta_mean_deg")), 2.0);
   EXPECT_LT(response(r, "theta_amplitude_deg"), 10.0);
   EXPECT_GT(response(r, "frequency_hz"), 0.5);
-  // The strip raises the axial force of the body by about the paper's Table 1 increment.
-  EXPECT_NEAR(response(r, "mean_c_a_total") - response(r, "mean_c_a"), 0.31, 0.05);
+  // (The strip's +0.31 on C_A is its calibration, checked by QuasiSteady.CalibratedFlutterDrag...)
 }
 
 TEST(CapsuleTrends, AftCgGivesALargerAmplitude) {

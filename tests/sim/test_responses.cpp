@@ -41,6 +41,24 @@ TEST(Responses, MonotoneSignalHasNoOscillation) {
   EXPECT_EQ(o.frequency, 0.0);
   EXPECT_EQ(o.amplitude, 0.0);
   EXPECT_EQ(o.max_abs, 16.0);
+  EXPECT_EQ(o.peak_abs, 16.0);  // no extremum: the largest value of the window
+}
+
+TEST(Responses, PeakAfterReleaseIgnoresTheInitialAngle) {
+  // A release from 10 deg into a decaying oscillation about 0: its first swing reaches 8 deg. The
+  // whole-history maximum is the initial angle; the peak of the free oscillation is not.
+  std::vector<double> t, y;
+  for (int i = 0; i <= 4000; ++i) {
+    t.push_back(i * 1e-3);
+    const double decay = std::exp(-std::log(10.0 / 8.0) * 2.0 * t.back());  // x0.8 per half period (0.5 s)
+    y.push_back(10.0 * decay * std::cos(2 * std::numbers::pi * t.back()));
+  }
+  const Oscillation all = analyse_oscillation(t, y);
+  EXPECT_NEAR(all.max_abs, 10.0, 1e-12);
+  EXPECT_NEAR(all.peak_abs, 8.0, 0.05);  // the first minimum, at t ~ 0.5 s
+  const Oscillation late = analyse_oscillation(t, y, 1.2);
+  EXPECT_NEAR(late.peak_abs, 10.0 * 0.8 * 0.8 * 0.8, 0.05);  // the maximum at t ~ 1.5 s
+  EXPECT_NEAR(late.max_abs, 10.0, 1e-12);
 }
 
 }  // namespace
