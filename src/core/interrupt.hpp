@@ -1,18 +1,17 @@
-// Interruption of long runs by SIGINT or SIGTERM: the handler only raises a flag; the run loops
-// check it between iterations, write what they have and stop with a diagnosis.
+// A polite interruption of a long run: SIGINT / SIGTERM set a flag that time loops test between
+// steps, so that a run finishes its current step and leaves a consistent, marked summary behind.
 #pragma once
 
 namespace bfsi::core {
 
-/// Installs the SIGINT and SIGTERM handlers (idempotent).
+/// Installs the handlers of SIGINT and SIGTERM that set the flag (idempotent). A second signal of
+/// the same kind after the first ends the process at once with the default action.
 void install_interrupt_handlers();
-/// True once SIGINT or SIGTERM arrived after install_interrupt_handlers().
-bool interrupt_requested();
-/// The signal that arrived (0 if none).
+
+/// The signal that asked the process to stop (SIGINT or SIGTERM), or 0.
 int interrupt_signal();
-/// Raises the flag as a signal would (tests).
-void request_interrupt(int signal);
-/// Lowers the flag.
-void clear_interrupt();
+
+/// True once a handled signal arrived: a time loop finishes its step and stops.
+inline bool interrupt_requested() { return interrupt_signal() != 0; }
 
 }  // namespace bfsi::core

@@ -19,7 +19,6 @@
 #include "fluid/fv/solver.hpp"
 #include "fluid/fv/vtu.hpp"
 #include "io/files.hpp"
-#include "mesh/mesh_case.hpp"
 
 namespace bfsi::sim {
 
@@ -117,7 +116,14 @@ int previous_iterations(const std::filesystem::path& folder) {
 
 }  // namespace
 
-int run_flow(const io::Case& config, const io::RunFolder& folder, const FlowRunOptions& options) {
+void check_flow_case(const io::Case& config, const mesh::Mesh& mesh) {
+  const fv::Settings settings = fv::settings_from_case(config);
+  const fv::BoundaryTable table(mesh, settings, settings.freestream.primitive(settings.gas));
+  for (const std::string& patch : fv::load_patch_names(settings)) (void)mesh.patch(patch);
+  (void)probe_points(config);
+}
+
+int run_flow(const io::Case& config, const mesh::Mesh& m, const io::RunFolder& folder, const FlowRunOptions& options) {
   const fv::Settings settings = fv::settings_from_case(config);
   auto log = core::logger("fv");
   const auto start = std::chrono::steady_clock::now();
@@ -128,7 +134,6 @@ int run_flow(const io::Case& config, const io::RunFolder& folder, const FlowRunO
                                        "fluid.fv.output.checkpoint_interval steps)",
                                        options.restart.string(), kCheckpoint));
   }
-  const mesh::Mesh m(mesh::mesh_data_from_case(config));
   log->info("{}D mesh of {} cells; {} flux, order {}, {} time scheme{} -> {}", m.dim(), m.n_cells(),
             fv::to_string(settings.flux), settings.order, fv::to_string(settings.scheme),
             settings.preconditioning.enabled ? ", low-Mach preconditioning" : "", folder.root().string());
