@@ -1,6 +1,8 @@
 // Every case of cases/fv runs through `bfsi flow`, shortened; a continued unsteady run (--restart) equals
-// the uninterrupted one; an interrupted run keeps its results and a checkpoint.
+// the uninterrupted one; an interrupted run (SIGINT) keeps its results and a checkpoint and continues.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -8,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "../support/bfsi_process.hpp"
 
@@ -98,5 +101,45 @@ TEST(FvCases, RestartContinuesTheRunBitwise) {
   const auto missing = flow(base + " --set fluid.fv.time.steps=4 --restart " + (dir / "nothing").string(), dir);
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("checkpoint.bin"), std::string::npos) << missing.err;
+  fs::remove_all(dir);
+}
+
+TEST(FvCases, SigintStopsAFlowRunWithFieldsSummaryAndCheckpoint) {
+  // A long unsteady run, interrupted once a few steps are in its history; it continues with --restart.
+  const fs::path dir = scratch("interrupt");
+  const fs::path out = dir / "run";
+  const pid_t pid = bfsi::testing::start_process(
+      BFSI_EXECUTABLE,
+      {"-q", "flow", source("cases/fv/cylinder_low_mach.toml"), "--set", "fluid.fv.time.scheme=bdf2", "--set",
+       "fluid.fv.time.time_step=2e-4", "--set", "fluid.fv.time.inner_iterations=3", "--set",
+       "fluid.fv.time.steps=100000", "--out", out.string()},
+      dir / "output.txt");
+  ASSERT_GT(pid, 0);
+  auto rows = [&] {
+    std::ifstream in(out / "history.csv");
+    int n = 0;
+    for (std::string line; std::getline(in, line);) ++n;
+    return n;
+  };
+  for (int i = 0; i < 1200 && rows() < 4; ++i) usleep(50000);
+  kill(pid, SIGINT);
+  EXPECT_EQ(bfsi::testing::wait_process(pid), 128 + SIGINT);
+  const auto s = summary_of(out);
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_EQ(s["signal"], SIGINT);
+  const int steps = s["steps"];
+  EXPECT_GE(steps, 3);
+  EXPECT_TRUE(fs::exists(out / "checkpoint.bin"));
+  EXPECT_TRUE(fs::exists(out / "fields" / "flow.pvd"));
+  EXPECT_EQ(rows(), steps + 1);  // every finished step is in the history
+  // The interrupted run continues where it stopped.
+  const auto r = flow(source("cases/fv/cylinder_low_mach.toml") +
+                          " --set fluid.fv.time.scheme=bdf2 --set fluid.fv.time.time_step=2e-4"
+                          " --set fluid.fv.time.inner_iterations=3 --set fluid.fv.time.steps=" +
+                          std::to_string(steps + 2) + " --restart " + out.string(),
+                      dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(summary_of(out)["steps"], steps + 2);
+  EXPECT_EQ(rows(), steps + 3);
   fs::remove_all(dir);
 }

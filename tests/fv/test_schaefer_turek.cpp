@@ -44,8 +44,8 @@ Figures run(double size, double cylinder_size, const fs::path& dir) {
   f.seconds = s["wall_time_s"];
   f.converged = s["converged"];
   const auto& probes = s["probes"];
-  // U_mean = 22.686 m/s, rho = 1.22498 kg/m^3 (the case's free stream).
-  const double rho_u2 = 1.22498 * 22.6859 * 22.6859;
+  // U_mean = 11.343 m/s, rho = 1.22498 kg/m^3 (the case's free stream).
+  const double rho_u2 = 1.22498 * 11.34297 * 11.34297;
   f.dp = (probes[0]["p"].get<double>() - probes[1]["p"].get<double>()) / rho_u2;
   for (std::size_t k = 3; k < probes.size(); ++k) {
     const double u0 = probes[k - 1]["u"][0], u1 = probes[k]["u"][0];
