@@ -12,8 +12,8 @@ cmake --build --preset release -j "$jobs" --target bfsi
 bfsi=build/release/src/cli/bfsi
 
 "$bfsi" --version
-"$bfsi" run cases/capsule/body_alone.toml
-"$bfsi" run cases/capsule/with_strip.toml
+"$bfsi" run cases/capsule/body_alone.toml --force   # --force: a second run of this script replaces the first
+"$bfsi" run cases/capsule/with_strip.toml --force
 "$bfsi" doe run cases/capsule/doe_strip.toml
 
 echo
