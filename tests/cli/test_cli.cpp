@@ -242,7 +242,7 @@ TEST(Cli, MeshAndModesRunOnEveryShippedCaseOfTheirKind) {
       {"naca0012", " --set mesh.naca0012.surface_size=0.2 --set mesh.naca0012.edge_size=0.05 --set mesh.naca0012.refinement=0"},
       {"channel_cylinder", " --set mesh.channel_cylinder.size=0.08 --set mesh.channel_cylinder.cylinder_size=0.03"},
   };
-  int meshes = 0, strips = 0;
+  int meshes = 0, strips = 0, skipped = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(kCases)) {
     if (entry.path().extension() != ".toml") continue;
     const std::string text = slurp(entry.path());
@@ -252,6 +252,15 @@ TEST(Cli, MeshAndModesRunOnEveryShippedCaseOfTheirKind) {
       for (const auto& [source, extra] : coarser) {
         if (text.find("source = \"" + source + "\"") != std::string::npos) options = extra;
       }
+#ifdef __SANITIZE_ADDRESS__
+      // libgmsh 4.8 (Debian 12) aborts under AddressSanitizer in its Frontal-Delaunay 2D mesher (a
+      // "bad-free" in fullMatrix::luSolve, inside the library), which the channel generator uses; the
+      // release build runs these cases (here and in FvCases.EveryShippedCaseRunsShortened).
+      if (text.find("source = \"channel_cylinder\"") != std::string::npos) {
+        ++skipped;
+        continue;
+      }
+#endif
       const Result r = run("-q mesh " + file + options);
       EXPECT_EQ(r.code, 0) << file << "\n" << r.err;
       EXPECT_NE(r.out.find("cells"), std::string::npos) << file << "\n" << r.out;
@@ -267,7 +276,8 @@ TEST(Cli, MeshAndModesRunOnEveryShippedCaseOfTheirKind) {
       ++strips;
     }
   }
-  EXPECT_GE(meshes, 4);
+  EXPECT_GE(meshes + skipped, 4);
+  EXPECT_GE(meshes, 3);
   EXPECT_GE(strips, 7);
 }
 
