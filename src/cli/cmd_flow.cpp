@@ -32,8 +32,9 @@ void add_flow_command(CLI::App& app, Globals& globals, Action& action) {
       const std::filesystem::path root =
           in_place ? std::filesystem::path(*restart) : io::default_run_folder(*file, globals.out);
       // Everything is checked, and the mesh made, before the run folder is touched.
-      const io::ExistingRun policy =
-          in_place ? io::ExistingRun::resume : globals.force ? io::ExistingRun::replace : io::ExistingRun::refuse;
+      const io::ExistingRun policy = in_place        ? io::ExistingRun::resume
+                                     : globals.force ? io::ExistingRun::replace
+                                                     : io::ExistingRun::refuse;
       io::check_run_folder(root, policy);
       const mesh::Mesh mesh(mesh::mesh_data_from_case(config));
       sim::check_flow_case(config, mesh);

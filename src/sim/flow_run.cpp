@@ -6,9 +6,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <memory>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
@@ -50,7 +50,7 @@ void write_wall_table(const fv::Solver& solver, const std::filesystem::path& fil
 
 /// The frames of the field time series, kept in fields/frames.csv so that a continued run extends it.
 class FieldSeries {
-public:
+ public:
   explicit FieldSeries(std::filesystem::path folder) : folder_(std::move(folder)) {
     const std::filesystem::path list = folder_ / "frames.csv";
     if (std::filesystem::exists(list)) {
@@ -69,7 +69,7 @@ public:
     io::write_atomic(folder_ / "frames.csv", text);
   }
 
-private:
+ private:
   std::filesystem::path folder_;
   std::vector<std::pair<double, std::string>> frames_;
 };
@@ -85,7 +85,8 @@ std::vector<Vector3> probe_points(const io::Case& config) {
   const auto& line = config.reals("fluid.fv.output.probe_line");
   if (!line.empty()) {
     if (line.size() != 7 || line[6] < 2 || line[6] != std::floor(line[6])) {
-      throw core::InputError(config.describe("fluid.fv.output.probe_line", "needs x0, y0, z0, x1, y1, z1 and a whole n >= 2"));
+      throw core::InputError(
+          config.describe("fluid.fv.output.probe_line", "needs x0, y0, z0, x1, y1, z1 and a whole n >= 2"));
     }
     const Vector3 a(line[0], line[1], line[2]), b(line[3], line[4], line[5]);
     const int n = static_cast<int>(line[6]);
@@ -130,9 +131,10 @@ int run_flow(const io::Case& config, const mesh::Mesh& m, const io::RunFolder& f
   const bool restart = !options.restart.empty();
   const std::filesystem::path checkpoint_in = options.restart / kCheckpoint;
   if (restart && !std::filesystem::exists(checkpoint_in)) {
-    throw core::InputError(fmt::format("--restart {}: no {} there (a run writes it at its end and every "
-                                       "fluid.fv.output.checkpoint_interval steps)",
-                                       options.restart.string(), kCheckpoint));
+    throw core::InputError(
+        fmt::format("--restart {}: no {} there (a run writes it at its end and every "
+                    "fluid.fv.output.checkpoint_interval steps)",
+                    options.restart.string(), kCheckpoint));
   }
   log->info("{}D mesh of {} cells; {} flux, order {}, {} time scheme{} -> {}", m.dim(), m.n_cells(),
             fv::to_string(settings.flux), settings.order, fv::to_string(settings.scheme),
@@ -145,9 +147,10 @@ int run_flow(const io::Case& config, const mesh::Mesh& m, const io::RunFolder& f
     iteration_offset = settings.steps == 0 ? previous_iterations(options.restart) : 0;
     log->info("continuing {} from t = {} s, step {}", options.restart.string(), solver.time(), solver.physical_steps());
     if (settings.steps > 0 && solver.physical_steps() >= settings.steps) {
-      throw core::InputError(fmt::format("--restart {}: the checkpoint is at step {} of fluid.fv.time.steps = {}; "
-                                         "raise fluid.fv.time.steps to continue (--set fluid.fv.time.steps=N)",
-                                         options.restart.string(), solver.physical_steps(), settings.steps));
+      throw core::InputError(
+          fmt::format("--restart {}: the checkpoint is at step {} of fluid.fv.time.steps = {}; "
+                      "raise fluid.fv.time.steps to continue (--set fluid.fv.time.steps=N)",
+                      options.restart.string(), solver.physical_steps(), settings.steps));
     }
   }
   // A continued run in its own folder appends to the history it started.
@@ -216,7 +219,9 @@ int run_flow(const io::Case& config, const mesh::Mesh& m, const io::RunFolder& f
       if (core::interrupt_requested()) status = "interrupted";
       summary["iterations"] = result.iterations + iteration_offset;
       summary["converged"] = result.converged;
-      summary["converged_by"] = !result.converged ? "none" : result.coefficients_converged ? "coefficients" : "residual";
+      summary["converged_by"] = !result.converged               ? "none"
+                                : result.coefficients_converged ? "coefficients"
+                                                                : "residual";
       summary["residual_drop"] = result.residual_drop;
       fields.add(solver, "flow.vtu");
     } else {
@@ -227,8 +232,10 @@ int run_flow(const io::Case& config, const mesh::Mesh& m, const io::RunFolder& f
       int step = first;
       for (; step <= settings.steps; ++step) {
         int inner = 1;
-        if (settings.scheme == fv::TimeScheme::bdf2) inner = solver.step_dual_time(settings.time_step);
-        else solver.step_explicit(settings.time_step);
+        if (settings.scheme == fv::TimeScheme::bdf2)
+          inner = solver.step_dual_time(settings.time_step);
+        else
+          solver.step_explicit(settings.time_step);
         const auto norms = solver.residual_norms();
         const auto c = solver.coefficients(solver.loads());
         history.row({static_cast<double>(inner), solver.time(), norms.rms[0], norms.rms[1], norms.rms[2], norms.rms[3],
@@ -265,9 +272,10 @@ int run_flow(const io::Case& config, const mesh::Mesh& m, const io::RunFolder& f
   }
   finish();
   if (status == "interrupted") {
-    log->warn("interrupted by signal {} at t = {} s, step {}: fields, summary and {} written; continue with "
-              "--restart {}",
-              core::interrupt_signal(), solver.time(), solver.physical_steps(), kCheckpoint, folder.root().string());
+    log->warn(
+        "interrupted by signal {} at t = {} s, step {}: fields, summary and {} written; continue with "
+        "--restart {}",
+        core::interrupt_signal(), solver.time(), solver.physical_steps(), kCheckpoint, folder.root().string());
     return 128 + core::interrupt_signal();  // the shell's code for a run stopped by a signal
   }
   return 0;

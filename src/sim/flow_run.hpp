@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "io/run_folder.hpp"
-#include "mesh/mesh.hpp"
 #include "io/schema.hpp"
+#include "mesh/mesh.hpp"
 
 namespace bfsi::sim {
 
@@ -19,11 +19,12 @@ struct FlowRunOptions {
 /// settings, a condition for every patch, the probes. Throws core::InputError.
 void check_flow_case(const io::Case& config, const mesh::Mesh& mesh);
 
-/// Runs the flow computation on `mesh` (built from the case's [mesh]) into `folder`: history.csv (appended to when continuing), wall.csv,
-/// summary.json (status completed / interrupted / diverged), fields/ (VTU, PVD) and checkpoint.bin
-/// (every fluid.fv.output.checkpoint_interval steps and at the end). On SIGINT or SIGTERM it finishes
+/// Runs the flow computation on `mesh` (built from the case's [mesh]) into `folder`: history.csv (appended to when
+/// continuing), wall.csv, summary.json (status completed / interrupted / diverged), fields/ (VTU, PVD) and
+/// checkpoint.bin (every fluid.fv.output.checkpoint_interval steps and at the end). On SIGINT or SIGTERM it finishes
 /// the current iteration, writes everything and returns 128 + the signal; a diverging run writes its
 /// summary and throws. Returns 0 when the run completed.
-int run_flow(const io::Case& config, const mesh::Mesh& mesh, const io::RunFolder& folder, const FlowRunOptions& options);
+int run_flow(const io::Case& config, const mesh::Mesh& mesh, const io::RunFolder& folder,
+             const FlowRunOptions& options);
 
 }  // namespace bfsi::sim

@@ -1,7 +1,7 @@
 #pragma once
-// Shared set-up of the low-Mach tests. Low-Mach (all-speed) treatment: the inviscid NACA 0012 at alpha 2 deg and M 0.1, 0.01, 0.001 on the coarse
-// mesh of cases/fv/naca0012.toml, first order, Roe. With the Weiss-Smith preconditioned pseudo time and
-// dissipation the solution does not depend on M: C_L agrees and the pressure fluctuations scale with
+// Shared set-up of the low-Mach tests. Low-Mach (all-speed) treatment: the inviscid NACA 0012 at alpha 2 deg and M 0.1,
+// 0.01, 0.001 on the coarse mesh of cases/fv/naca0012.toml, first order, Roe. With the Weiss-Smith preconditioned
+// pseudo time and dissipation the solution does not depend on M: C_L agrees and the pressure fluctuations scale with
 // M^2 (Guillard and Viozat 1999: (p_max - p_min) / (rho u^2) stays O(1)). Plain Roe does neither.
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,6 @@
 namespace bfsi::fvtest {
 
 using namespace bfsi::fluid::fv;
-
 
 struct LowMachResult {
   double lift = 0.0;

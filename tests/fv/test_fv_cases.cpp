@@ -34,7 +34,9 @@ bfsi::testing::ProcessResult flow(const std::string& args, const fs::path& dir) 
   return bfsi::testing::run_process(BFSI_EXECUTABLE, "--quiet flow " + args, dir / "err.txt");
 }
 
-std::string source(const std::string& file) { return std::string(BFSI_SOURCE_DIR) + "/" + file; }
+std::string source(const std::string& file) {
+  return std::string(BFSI_SOURCE_DIR) + "/" + file;
+}
 
 }  // namespace
 
@@ -51,7 +53,8 @@ TEST(FvCases, EveryShippedCaseRunsShortened) {
     const std::string content((std::istreambuf_iterator<char>(text)), std::istreambuf_iterator<char>());
     if (content.find("[fluid.fv") == std::string::npos) {
       // A mesh case (bfsi mesh).
-      const auto r = bfsi::testing::run_process(BFSI_EXECUTABLE, "--quiet mesh " + entry.path().string(), dir / "err.txt");
+      const auto r =
+          bfsi::testing::run_process(BFSI_EXECUTABLE, "--quiet mesh " + entry.path().string(), dir / "err.txt");
       EXPECT_EQ(r.code, 0) << name << ": " << r.err;
       ++n;
       continue;

@@ -36,4 +36,3 @@ TEST(FvLowMach, PlainRoeLosesTheLowMachSolution) {
   EXPECT_GT(std::abs(m3.lift / reference.lift - 1.0), 0.1);
   EXPECT_GT(m3.pressure_range, 2.0 * reference.pressure_range);
 }
-

@@ -57,7 +57,7 @@ TEST(FvFlowState, PrimitiveViewFollowsTheConservativeValues) {
   Primitive w;
   w << 1.2, 30.0, -4.0, 2.0, 1e5;
   state.set_conservative(1, to_conservative(w, gas));
-  state.conservative()(kNumVars, 1) = 1.2 * 0.5;      // rho k
+  state.conservative()(kNumVars, 1) = 1.2 * 0.5;       // rho k
   state.conservative()(kNumVars + 1, 1) = 1.2 * 40.0;  // rho omega
   state.conservative().set_flow(0, to_conservative(w, gas));
   state.conservative().set_flow(2, to_conservative(w, gas));
@@ -224,7 +224,8 @@ TEST(FvPreconditioning, PreconditionedRoeDissipationIsRoesAtTheSoundSpeed) {
   r << 1.1, 60.0, -20.0, 3.0, 0.93e5;
   const Vector3 n = Vector3(0.6, 0.8, 0.0);
   const FluxOptions options;
-  const State roe = euler_flux(l, n, 0.0, gas) + euler_flux(r, n, 0.0, gas) - 2.0 * roe_flux(l, r, n, 0.0, gas, options);
+  const State roe =
+      euler_flux(l, n, 0.0, gas) + euler_flux(r, n, 0.0, gas) - 2.0 * roe_flux(l, r, n, 0.0, gas, options);
   // A floor above the sound speed makes Ur = c: no preconditioning.
   const State pre = preconditioned_roe_dissipation(l, r, n, 0.0, 1e6, gas, options);
   EXPECT_LT((pre - roe).cwiseAbs().maxCoeff(), 1e-8 * roe.cwiseAbs().maxCoeff());

@@ -12,8 +12,11 @@
 namespace bfsi::fluid::fv {
 
 FarFieldCondition::FarFieldCondition(const Settings& settings, const Primitive& freestream)
-    : freestream_(freestream), gas_(settings.gas), characteristic_(settings.characteristic_farfield),
-      vortex_(settings.farfield_vortex), vortex_centre_(settings.farfield_vortex_centre),
+    : freestream_(freestream),
+      gas_(settings.gas),
+      characteristic_(settings.characteristic_farfield),
+      vortex_(settings.farfield_vortex),
+      vortex_centre_(settings.farfield_vortex_centre),
       alpha_rad_(settings.freestream.alpha_deg * std::numbers::pi / 180.0) {}
 
 Primitive FarFieldCondition::reference(const BoundaryFace& face) const {
@@ -32,7 +35,7 @@ namespace {
 
 /// Subsonic inflow at total pressure and temperature along a direction.
 class InflowTotalCondition final : public BoundaryCondition {
-public:
+ public:
   InflowTotalCondition(double p0, double t0, const Vector3& direction, const IdealGas& gas)
       : p0_(p0), t0_(t0), direction_(direction), gas_(gas) {}
   BoundaryType type() const override { return BoundaryType::inflow_total; }
@@ -40,7 +43,7 @@ public:
     return inflow_total_state(inside, p0_, t0_, direction_, gas_);
   }
 
-private:
+ private:
   double p0_, t0_;
   Vector3 direction_;
   IdealGas gas_;
@@ -48,10 +51,15 @@ private:
 
 /// Subsonic inflow at a prescribed velocity (uniform or a parabolic channel profile) and temperature.
 class InflowVelocityCondition final : public BoundaryCondition {
-public:
+ public:
   InflowVelocityCondition(const BoundarySpec& spec, const IdealGas& gas)
-      : velocity_(spec.wall_velocity), temperature_(spec.temperature), parabolic_(spec.profile == "parabolic"),
-        axis_(spec.profile_axis), low_(spec.profile_low), high_(spec.profile_high), gas_(gas) {}
+      : velocity_(spec.wall_velocity),
+        temperature_(spec.temperature),
+        parabolic_(spec.profile == "parabolic"),
+        axis_(spec.profile_axis),
+        low_(spec.profile_low),
+        high_(spec.profile_high),
+        gas_(gas) {}
   BoundaryType type() const override { return BoundaryType::inflow_velocity; }
   Primitive ghost(const BoundaryFace& face, const Primitive& inside) const override {
     double factor = 1.0;
@@ -62,7 +70,7 @@ public:
     return inflow_velocity_state(inside, factor * velocity_, temperature_, gas_);
   }
 
-private:
+ private:
   Vector3 velocity_;
   double temperature_;
   bool parabolic_;
@@ -73,21 +81,21 @@ private:
 
 /// Subsonic outflow at static pressure.
 class OutflowPressureCondition final : public BoundaryCondition {
-public:
+ public:
   OutflowPressureCondition(double p, const IdealGas& gas) : p_(p), gas_(gas) {}
   BoundaryType type() const override { return BoundaryType::outflow_pressure; }
   Primitive ghost(const BoundaryFace& face, const Primitive& inside) const override {
     return outflow_pressure_state(inside, p_, face.normal, gas_);
   }
 
-private:
+ private:
   double p_;
   IdealGas gas_;
 };
 
 /// Slip wall or symmetry plane: the mirror state; the face value is the mean of the two sides.
 class MirrorCondition final : public BoundaryCondition {
-public:
+ public:
   explicit MirrorCondition(BoundaryType type) : type_(type) {}
   BoundaryType type() const override { return type_; }
   Primitive ghost(const BoundaryFace& face, const Primitive& inside) const override {
@@ -99,13 +107,13 @@ public:
   bool mirrored() const override { return true; }
   bool viscous() const override { return false; }
 
-private:
+ private:
   BoundaryType type_;
 };
 
 /// No-slip wall moving with the face's wall velocity, adiabatic (t_wall = 0) or isothermal.
 class NoSlipCondition final : public BoundaryCondition {
-public:
+ public:
   NoSlipCondition(double t_wall, const IdealGas& gas) : t_wall_(t_wall), gas_(gas) {}
   BoundaryType type() const override {
     return t_wall_ > 0.0 ? BoundaryType::wall_isothermal : BoundaryType::wall_adiabatic;
@@ -124,7 +132,7 @@ public:
   bool mirrored() const override { return true; }
   bool conducts_heat() const override { return t_wall_ > 0.0; }
 
-private:
+ private:
   double t_wall_;
   IdealGas gas_;
 };
@@ -133,7 +141,7 @@ private:
 
 /// The exact state of a verification problem on the face.
 class DirichletCondition final : public BoundaryCondition {
-public:
+ public:
   BoundaryType type() const override { return BoundaryType::dirichlet; }
   Primitive ghost(const BoundaryFace& face, const Primitive&) const override {
     BFSI_REQUIRE(static_cast<bool>(exact_), core::LogicError("dirichlet patch without set_dirichlet()"));
@@ -141,7 +149,7 @@ public:
   }
   void set(std::function<Primitive(const Vector3&, double)> exact) { exact_ = std::move(exact); }
 
-private:
+ private:
   std::function<Primitive(const Vector3&, double)> exact_;
 };
 
@@ -190,12 +198,22 @@ BoundaryTable::BoundaryTable(const mesh::Mesh& mesh, const Settings& settings, c
         bc = std::make_unique<InflowTotalCondition>(p0, t0, direction, gas);
         break;
       }
-      case BoundaryType::inflow_velocity: bc = std::make_unique<InflowVelocityCondition>(*spec, gas); break;
-      case BoundaryType::outflow_pressure: bc = std::make_unique<OutflowPressureCondition>(spec->pressure, gas); break;
+      case BoundaryType::inflow_velocity:
+        bc = std::make_unique<InflowVelocityCondition>(*spec, gas);
+        break;
+      case BoundaryType::outflow_pressure:
+        bc = std::make_unique<OutflowPressureCondition>(spec->pressure, gas);
+        break;
       case BoundaryType::slip_wall:
-      case BoundaryType::symmetry: bc = std::make_unique<MirrorCondition>(spec->type); break;
-      case BoundaryType::wall_adiabatic: bc = std::make_unique<NoSlipCondition>(0.0, gas); break;
-      case BoundaryType::wall_isothermal: bc = std::make_unique<NoSlipCondition>(spec->temperature, gas); break;
+      case BoundaryType::symmetry:
+        bc = std::make_unique<MirrorCondition>(spec->type);
+        break;
+      case BoundaryType::wall_adiabatic:
+        bc = std::make_unique<NoSlipCondition>(0.0, gas);
+        break;
+      case BoundaryType::wall_isothermal:
+        bc = std::make_unique<NoSlipCondition>(spec->temperature, gas);
+        break;
       case BoundaryType::dirichlet: {
         auto d = std::make_unique<DirichletCondition>();
         dirichlet_.push_back(d.get());
@@ -235,7 +253,8 @@ void BoundaryTable::set_wall_velocity(const std::string& name, std::span<const V
   BFSI_REQUIRE(static_cast<Index>(velocities.size()) == patch.n_faces,
                core::LogicError(fmt::format("{} wall velocities for the {} faces of patch '{}'", velocities.size(),
                                             patch.n_faces, name)));
-  for (Index k = 0; k < patch.n_faces; ++k) wall_velocity_[slot(patch.first_face + k)] = velocities[static_cast<std::size_t>(k)];
+  for (Index k = 0; k < patch.n_faces; ++k)
+    wall_velocity_[slot(patch.first_face + k)] = velocities[static_cast<std::size_t>(k)];
 }
 
 void BoundaryTable::set_wall_velocity(const std::string& name, const Vector3& velocity) {

@@ -24,7 +24,7 @@ struct BoundaryFace {
   Index face = 0;
   Vector3 normal = Vector3::UnitX();  ///< unit, out of the fluid
   Vector3 centre = Vector3::Zero();
-  double grid_speed = 0.0;            ///< normal speed of the face (ALE)
+  double grid_speed = 0.0;  ///< normal speed of the face (ALE)
   Vector3 wall_velocity = Vector3::Zero();
   double time = 0.0;
 };
@@ -32,7 +32,7 @@ struct BoundaryFace {
 /// One patch's condition: the state outside a face that the Riemann flux sees (the ghost), and the
 /// state on the face itself that the viscous face gradients use.
 class BoundaryCondition {
-public:
+ public:
   virtual ~BoundaryCondition() = default;
   virtual BoundaryType type() const = 0;
   virtual Primitive ghost(const BoundaryFace& face, const Primitive& inside) const = 0;
@@ -50,7 +50,7 @@ public:
 /// Characteristic far field with the free stream (or the free stream plus the point vortex of the
 /// current lift, see farfield_vortex_state).
 class FarFieldCondition final : public BoundaryCondition {
-public:
+ public:
   FarFieldCondition(const Settings& settings, const Primitive& freestream);
   BoundaryType type() const override { return BoundaryType::farfield; }
   Primitive ghost(const BoundaryFace& face, const Primitive& inside) const override;
@@ -58,7 +58,7 @@ public:
   Primitive reference(const BoundaryFace& face) const;
   void set_circulation(double gamma) { circulation_ = gamma; }
 
-private:
+ private:
   Primitive freestream_;
   IdealGas gas_;
   bool characteristic_ = true;
@@ -72,7 +72,7 @@ class DirichletCondition;
 
 /// The boundary conditions of every boundary face of a mesh.
 class BoundaryTable {
-public:
+ public:
   /// Builds one condition per patch from the settings. Throws core::InputError when a patch has no
   /// condition or a condition names no patch.
   BoundaryTable(const mesh::Mesh& mesh, const Settings& settings, const Primitive& freestream);
@@ -105,7 +105,7 @@ public:
   /// Index of a boundary face among the boundary faces.
   std::size_t slot(Index f) const { return static_cast<std::size_t>(f - mesh_.n_interior_faces()); }
 
-private:
+ private:
   const mesh::Mesh& mesh_;
   std::vector<std::unique_ptr<BoundaryCondition>> conditions_;  ///< per patch (null for empty patches)
   std::vector<std::size_t> patch_of_;                           ///< per boundary face

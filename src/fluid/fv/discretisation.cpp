@@ -22,10 +22,11 @@ void check_cells_closed(const mesh::Mesh& mesh) {
   const Index c = mesh::first_invalid_cell(mesh);
   if (c < 0) return;
   const Vector3 x = mesh.cell_centre(c);
-  throw core::InputError(fmt::format("mesh: cell {} at ({:.6g}, {:.6g}, {:.6g}) is not a closed, positive element "
-                                     "(volume {:.3g}, |sum of face areas| / area {:.3g}); the mesh is invalid there "
-                                     "(`bfsi mesh` reports its quality)",
-                                     c, x.x(), x.y(), x.z(), mesh.cell_volume(c), mesh::closure_error(mesh, c)));
+  throw core::InputError(
+      fmt::format("mesh: cell {} at ({:.6g}, {:.6g}, {:.6g}) is not a closed, positive element "
+                  "(volume {:.3g}, |sum of face areas| / area {:.3g}); the mesh is invalid there "
+                  "(`bfsi mesh` reports its quality)",
+                  c, x.x(), x.y(), x.z(), mesh.cell_volume(c), mesh::closure_error(mesh, c)));
 }
 
 int thread_count(int requested) {
@@ -40,8 +41,11 @@ int thread_count(int requested) {
 }  // namespace
 
 Discretisation::Discretisation(const mesh::Mesh& mesh, Settings settings)
-    : mesh_(mesh), settings_(std::move(settings)), threads_(thread_count(settings_.threads)),
-      freestream_(settings_.freestream.primitive(settings_.gas)), state_(mesh.n_cells(), kNumVars) {
+    : mesh_(mesh),
+      settings_(std::move(settings)),
+      threads_(thread_count(settings_.threads)),
+      freestream_(settings_.freestream.primitive(settings_.gas)),
+      state_(mesh.n_cells(), kNumVars) {
   check_cells_closed(mesh_);
   boundaries_ = std::make_unique<BoundaryTable>(mesh_, settings_, freestream_);
   spatial_ = std::make_unique<SpatialResidual>(mesh_, settings_, *boundaries_, freestream_, threads_);
@@ -94,14 +98,15 @@ void Discretisation::check_finite(const ResidualNorms& norms, int iteration, dou
       }
     }
     const Vector3 x = mesh_.cell_centre(worst);
-    throw core::RuntimeError(fmt::format("fv: diverged at iteration {}, t = {} s: residual is not finite at cell {} "
-                                         "(x = {:.4g}, {:.4g}, {:.4g}); lower the CFL number or start at first order",
-                                         iteration, time, worst, x.x(), x.y(), x.z()));
+    throw core::RuntimeError(
+        fmt::format("fv: diverged at iteration {}, t = {} s: residual is not finite at cell {} "
+                    "(x = {:.4g}, {:.4g}, {:.4g}); lower the CFL number or start at first order",
+                    iteration, time, worst, x.x(), x.y(), x.z()));
   }
 }
 
-int Discretisation::implicit_update(double t, int order, const std::vector<State>& rhs, double cfl,
-                                    double physical_dt, double physical_coefficient) {
+int Discretisation::implicit_update(double t, int order, const std::vector<State>& rhs, double cfl, double physical_dt,
+                                    double physical_coefficient) {
   pseudo_time_->update(state_, *boundaries_, spatial_->grid_speeds(), t, cfl, physical_dt, physical_coefficient);
   const ImplicitStep step{state_, t, order, *pseudo_time_, *boundaries_, *spatial_, residual_};
   std::vector<State> du;

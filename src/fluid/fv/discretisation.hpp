@@ -21,7 +21,7 @@ struct ResidualNorms {
 };
 
 class Discretisation {
-public:
+ public:
   /// The mesh must outlive the discretisation. Throws core::InputError for a mesh with an invalid
   /// element, a patch without a condition or a condition without a patch.
   Discretisation(const mesh::Mesh& mesh, Settings settings);
@@ -79,7 +79,7 @@ public:
   std::vector<PatchLoads> loads() const;
   Coefficients coefficients(const std::vector<PatchLoads>& loads) const;
 
-private:
+ private:
   const mesh::Mesh& mesh_;
   Settings settings_;
   int threads_ = 1;

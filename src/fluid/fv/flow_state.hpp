@@ -22,10 +22,12 @@ struct ResidualTag {};
 /// mesh appends its halo cells after them (today n_owned == n_cells).
 template <class Tag>
 class CellValues {
-public:
+ public:
   CellValues() = default;
   CellValues(Index n_cells, int n_vars)
-      : n_cells_(n_cells), n_vars_(n_vars), data_(static_cast<std::size_t>(n_cells) * static_cast<std::size_t>(n_vars), 0.0) {}
+      : n_cells_(n_cells),
+        n_vars_(n_vars),
+        data_(static_cast<std::size_t>(n_cells) * static_cast<std::size_t>(n_vars), 0.0) {}
 
   Index n_cells() const { return n_cells_; }
   int n_vars() const { return n_vars_; }
@@ -33,7 +35,9 @@ public:
   double operator()(int k, Index c) const { return data_[index(k, c)]; }
   double& operator()(int k, Index c) { return data_[index(k, c)]; }
   /// All cells' values of variable k.
-  std::span<const double> variable(int k) const { return {data_.data() + index(k, 0), static_cast<std::size_t>(n_cells_)}; }
+  std::span<const double> variable(int k) const {
+    return {data_.data() + index(k, 0), static_cast<std::size_t>(n_cells_)};
+  }
   std::span<double> variable(int k) { return {data_.data() + index(k, 0), static_cast<std::size_t>(n_cells_)}; }
 
   /// The flow variables (the first kNumVars) of cell c.
@@ -49,7 +53,7 @@ public:
   const std::vector<double>& data() const { return data_; }
   std::vector<double>& data() { return data_; }
 
-private:
+ private:
   std::size_t index(int k, Index c) const {
     return static_cast<std::size_t>(k) * static_cast<std::size_t>(n_cells_) + static_cast<std::size_t>(c);
   }
@@ -67,7 +71,7 @@ using ResidualValues = CellValues<ResidualTag>;
 /// conservative values are written; update_primitives() refreshes the view after they change.
 /// Variables beyond the flow are stored per unit volume (rho k) and shown per unit mass (k).
 class FlowState {
-public:
+ public:
   FlowState() = default;
   FlowState(Index n_cells, int n_vars) : u_(n_cells, n_vars), w_(n_cells, n_vars) {}
 
@@ -86,7 +90,7 @@ public:
   /// W = W(U) in every cell.
   void update_primitives(const IdealGas& gas, int threads);
 
-private:
+ private:
   ConservativeValues u_;
   PrimitiveValues w_;
 };

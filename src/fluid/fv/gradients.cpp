@@ -50,8 +50,8 @@ bool LeastSquaresGradients::skips(Index c, Index f, const BoundaryTable& boundar
   return skip_slip_[static_cast<std::size_t>(c)] && boundaries.type(f) == BoundaryType::slip_wall;
 }
 
-SlopeLimiters::SlopeLimiters(const mesh::Mesh& mesh, Limiter limiter, double venkatakrishnan_k,
-                             double reference_length, const Primitive& scale)
+SlopeLimiters::SlopeLimiters(const mesh::Mesh& mesh, Limiter limiter, double venkatakrishnan_k, double reference_length,
+                             const Primitive& scale)
     : mesh_(mesh), limiter_(limiter), scale_(scale) {
   eps2_scale_.resize(static_cast<std::size_t>(mesh_.n_cells()));
   for (Index c = 0; c < mesh_.n_cells(); ++c) {
@@ -118,7 +118,7 @@ void SlopeLimiters::compute(const PrimitiveValues& w, const GradientField& grad,
       for (Index f : faces) {
         const double delta = g.dot(mesh_.face_centre(f) - mesh_.cell_centre(c));
         value = std::min(value, limiter_ == Limiter::barth_jespersen ? barth_jespersen(delta, dmax, dmin)
-                                                                      : venkatakrishnan(delta, dmax, dmin, eps2));
+                                                                     : venkatakrishnan(delta, dmax, dmin, eps2));
       }
       phi(v, c) = std::max(value, 0.0);
     }

@@ -10,17 +10,19 @@ namespace bfsi::fluid::fv {
 
 /// Gradients of n_vars variables: component j of variable k of cell c at [(3 k + j) n_cells + c].
 class GradientField {
-public:
+ public:
   GradientField() = default;
   GradientField(Index n_cells, int n_vars)
-      : n_cells_(n_cells), n_vars_(n_vars), data_(3 * static_cast<std::size_t>(n_vars) * static_cast<std::size_t>(n_cells), 0.0) {}
+      : n_cells_(n_cells),
+        n_vars_(n_vars),
+        data_(3 * static_cast<std::size_t>(n_vars) * static_cast<std::size_t>(n_cells), 0.0) {}
   Index n_cells() const { return n_cells_; }
   int n_vars() const { return n_vars_; }
   double operator()(int k, int j, Index c) const { return data_[index(k, j, c)]; }
   double& operator()(int k, int j, Index c) { return data_[index(k, j, c)]; }
   Vector3 of(int k, Index c) const { return Vector3((*this)(k, 0, c), (*this)(k, 1, c), (*this)(k, 2, c)); }
 
-private:
+ private:
   std::size_t index(int k, int j, Index c) const {
     return (static_cast<std::size_t>(k) * 3 + static_cast<std::size_t>(j)) * static_cast<std::size_t>(n_cells_) +
            static_cast<std::size_t>(c);
@@ -34,7 +36,7 @@ private:
 /// M = sum w d d^T; boundary faces take part with their ghost state at BoundaryTable::ghost_point.
 /// In 2D the z row of M is the identity so that the z gradient is zero.
 class LeastSquaresGradients {
-public:
+ public:
   /// `skip_slip_ghost`: cells whose fit stays well conditioned without their slip-wall faces leave them
   /// out (a curved slip wall carries a normal pressure gradient that the mirror ghost would cancel).
   LeastSquaresGradients(const mesh::Mesh& mesh, const BoundaryTable& boundaries, bool skip_slip_ghost);
@@ -43,7 +45,7 @@ public:
   void compute(const PrimitiveValues& w, const BoundaryTable& boundaries, double t, const FaceSpeeds& grid_speed,
                GradientField& out, int threads) const;
 
-private:
+ private:
   bool skips(Index c, Index f, const BoundaryTable& boundaries) const;
 
   const mesh::Mesh& mesh_;
@@ -53,7 +55,7 @@ private:
 
 /// Per-variable slope limiters (Barth-Jespersen or Venkatakrishnan) of the MUSCL reconstruction.
 class SlopeLimiters {
-public:
+ public:
   /// `scale[k]`: the free-stream magnitude of primitive variable k that makes Venkatakrishnan's
   /// eps^2 = (K h / L_ref)^3 scale^2 dimensionally consistent.
   SlopeLimiters(const mesh::Mesh& mesh, Limiter limiter, double venkatakrishnan_k, double reference_length,
@@ -62,7 +64,7 @@ public:
   void compute(const PrimitiveValues& w, const GradientField& grad, const BoundaryTable& boundaries, double t,
                const FaceSpeeds& grid_speed, PrimitiveValues& phi, int threads) const;
 
-private:
+ private:
   const mesh::Mesh& mesh_;
   Limiter limiter_;
   Primitive scale_;

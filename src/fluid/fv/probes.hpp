@@ -9,7 +9,7 @@
 namespace bfsi::fluid::fv {
 
 class Probes {
-public:
+ public:
   /// Finds the cell of every point: the nearest cell centre (a point outside the mesh takes the nearest cell).
   Probes(const mesh::Mesh& mesh, std::vector<Vector3> points);
 
@@ -18,7 +18,7 @@ public:
   /// W(x) = W_c + grad W_c . (x - x_c) at every point (unlimited, second order in smooth flow).
   std::vector<Primitive> sample(const Solver& solver) const;
 
-private:
+ private:
   const mesh::Mesh& mesh_;
   std::vector<Vector3> points_;
   std::vector<Index> cells_;

@@ -9,12 +9,17 @@ namespace bfsi::fluid::fv {
 
 PseudoTimeOperator::PseudoTimeOperator(const mesh::Mesh& mesh, const Settings& settings, const Primitive& freestream,
                                        int threads)
-    : mesh_(mesh), gas_(settings.gas), viscous_(settings.viscous), options_(settings.preconditioning),
+    : mesh_(mesh),
+      gas_(settings.gas),
+      viscous_(settings.viscous),
+      options_(settings.preconditioning),
       cutoff_speed_(settings.preconditioning.cutoff * velocity(freestream).norm()),
       reference_length_(settings.preconditioning.unsteady_length > 0.0 ? settings.preconditioning.unsteady_length
-                                                                        : settings.reference_length),
-      threads_(threads), lambda_c_(static_cast<std::size_t>(mesh.n_faces()), 0.0),
-      lambda_v_(static_cast<std::size_t>(mesh.n_faces()), 0.0), dt_(static_cast<std::size_t>(mesh.n_cells()), 0.0) {
+                                                                       : settings.reference_length),
+      threads_(threads),
+      lambda_c_(static_cast<std::size_t>(mesh.n_faces()), 0.0),
+      lambda_v_(static_cast<std::size_t>(mesh.n_faces()), 0.0),
+      dt_(static_cast<std::size_t>(mesh.n_cells()), 0.0) {
   if (options_.enabled) {
     ur_.assign(static_cast<std::size_t>(mesh.n_cells()), 0.0);
     precond_.assign(static_cast<std::size_t>(mesh.n_cells()), Block::Identity());
@@ -81,7 +86,9 @@ void PseudoTimeOperator::update(const FlowState& state, const BoundaryTable& bou
   }
 }
 
-double PseudoTimeOperator::smallest_time_step() const { return *std::min_element(dt_.begin(), dt_.end()); }
+double PseudoTimeOperator::smallest_time_step() const {
+  return *std::min_element(dt_.begin(), dt_.end());
+}
 
 Block PseudoTimeOperator::diagonal(Index c) const {
   const double v = mesh_.cell_volume(c);

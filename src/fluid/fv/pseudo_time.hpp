@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "fluid/fv/boundary_conditions.hpp"
 #include "fluid/fv/block_system.hpp"
+#include "fluid/fv/boundary_conditions.hpp"
 #include "fluid/fv/flow_state.hpp"
 #include "fluid/fv/preconditioning.hpp"
 
@@ -16,7 +16,7 @@ namespace bfsi::fluid::fv {
 /// D_c = V/dtau_c P_c + V a/dt I (P_c the low-Mach preconditioner, I without it; a/dt the BDF
 /// coefficient of dual time stepping, 0 for steady runs).
 class PseudoTimeOperator {
-public:
+ public:
   PseudoTimeOperator(const mesh::Mesh& mesh, const Settings& settings, const Primitive& freestream, int threads);
 
   /// Spectral radii and local pseudo time steps of `state` at CFL number `cfl`. `physical_dt` is the
@@ -42,7 +42,7 @@ public:
   /// The scalar diagonal V/dtau + V a/dt (without preconditioning).
   double scalar_diagonal(Index c) const;
 
-private:
+ private:
   const mesh::Mesh& mesh_;
   IdealGas gas_;
   bool viscous_ = false;
@@ -52,7 +52,7 @@ private:
   int threads_ = 1;
   double physical_coefficient_ = 0.0;
   std::vector<double> lambda_c_, lambda_v_, dt_;
-  std::vector<double> ur_;       ///< per cell, preconditioning only
+  std::vector<double> ur_;      ///< per cell, preconditioning only
   std::vector<Block> precond_;  ///< P_c per cell, preconditioning only
 };
 

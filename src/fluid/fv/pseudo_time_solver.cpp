@@ -15,8 +15,10 @@ std::unique_ptr<PseudoTimeSolver> make_pseudo_time_solver(const mesh::Mesh& mesh
                    core::InputError("fluid.fv.time.linear_solver: lusgs has no low-Mach preconditioning; use gmres "
                                     "or newton_krylov with fluid.fv.preconditioning.enabled = true"));
       return std::make_unique<LuSgsSolver>(mesh, settings.gas);
-    case LinearSolver::gmres: return std::make_unique<GmresSolver>(mesh, settings, freestream, threads);
-    case LinearSolver::newton_krylov: return std::make_unique<NewtonKrylovSolver>(mesh, settings, freestream, threads);
+    case LinearSolver::gmres:
+      return std::make_unique<GmresSolver>(mesh, settings, freestream, threads);
+    case LinearSolver::newton_krylov:
+      return std::make_unique<NewtonKrylovSolver>(mesh, settings, freestream, threads);
   }
   return std::make_unique<GmresSolver>(mesh, settings, freestream, threads);
 }
@@ -37,7 +39,8 @@ int LuSgsSolver::solve(const ImplicitStep& step, const std::vector<State>& rhs, 
     const Primitive wj = step.state.primitive(j);
     const Primitive wnew = to_primitive(step.state.conservative(j) + duj, gas_);
     State df = State::Zero();
-    if (physical(wnew)) df = (euler_flux(wnew, unit, vg, gas_) - euler_flux(wj, unit, vg, gas_)) * mesh_.face_area_magnitude(f);
+    if (physical(wnew))
+      df = (euler_flux(wnew, unit, vg, gas_) - euler_flux(wj, unit, vg, gas_)) * mesh_.face_area_magnitude(f);
     const double lambda = op.convective_radius(f) + 2.0 * op.viscous_radius(f);
     return State(0.5 * (df - lambda * duj));
   };
@@ -189,8 +192,8 @@ int NewtonKrylovSolver::solve(const ImplicitStep& step, const std::vector<State>
     }
   };
   Eigen::VectorXd x;
-  const int iterations = jacobian_.gmres(product, pack(rhs), x, settings_.krylov_tolerance,
-                                         settings_.krylov_iterations, settings_.krylov_iterations);
+  const int iterations = jacobian_.gmres(product, pack(rhs), x, settings_.krylov_tolerance, settings_.krylov_iterations,
+                                         settings_.krylov_iterations);
   unpack(x, du);
   return iterations;
 }

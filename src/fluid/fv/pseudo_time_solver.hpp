@@ -23,7 +23,7 @@ struct ImplicitStep {
 };
 
 class PseudoTimeSolver {
-public:
+ public:
   virtual ~PseudoTimeSolver() = default;
   /// Solves (D + dR/dU) du = rhs approximately; returns the linear iterations done.
   virtual int solve(const ImplicitStep& step, const std::vector<State>& rhs, std::vector<State>& du) = 0;
@@ -37,11 +37,11 @@ std::unique_ptr<PseudoTimeSolver> make_pseudo_time_solver(const mesh::Mesh& mesh
 /// Rusanov-type Jacobian: D = V/dtau + V a/dt + 1/2 sum (lambda_c + 2 lambda_v), off-diagonal products
 /// 1/2 [F(U_j + dU_j) - F(U_j)] . S - 1/2 (lambda_c + 2 lambda_v) dU_j. One forward and one backward sweep.
 class LuSgsSolver final : public PseudoTimeSolver {
-public:
+ public:
   LuSgsSolver(const mesh::Mesh& mesh, const IdealGas& gas) : mesh_(mesh), gas_(gas) {}
   int solve(const ImplicitStep& step, const std::vector<State>& rhs, std::vector<State>& du) override;
 
-private:
+ private:
   const mesh::Mesh& mesh_;
   IdealGas gas_;
 };
@@ -49,11 +49,11 @@ private:
 /// GMRES, right-preconditioned with block ILU(0), on D + the first-order flux Jacobian (finite
 /// differences of the chosen flux, boundary states included) + the viscous radii.
 class GmresSolver : public PseudoTimeSolver {
-public:
+ public:
   GmresSolver(const mesh::Mesh& mesh, const Settings& settings, const Primitive& freestream, int threads);
   int solve(const ImplicitStep& step, const std::vector<State>& rhs, std::vector<State>& du) override;
 
-protected:
+ protected:
   /// Assembles and factorises the first-order operator of the step.
   void assemble(const ImplicitStep& step);
   static Eigen::VectorXd pack(const std::vector<State>& v);
@@ -70,11 +70,11 @@ protected:
 /// Jacobian-free Newton-Krylov: the same GMRES on D v + [R(U + eps v) - R(U)] / eps (the full
 /// second-order residual), preconditioned with the block ILU(0) of the first-order operator.
 class NewtonKrylovSolver final : public GmresSolver {
-public:
+ public:
   using GmresSolver::GmresSolver;
   int solve(const ImplicitStep& step, const std::vector<State>& rhs, std::vector<State>& du) override;
 
-private:
+ private:
   FlowState perturbed_;
   Residual r_perturbed_;
 };

@@ -24,7 +24,8 @@ void Solver::set_state(const std::function<Primitive(const Vector3&)>& field) {
   const mesh::Mesh& m = mesh();
   for (Index c = 0; c < m.n_cells(); ++c) {
     const Primitive w = field(m.cell_centre(c));
-    BFSI_REQUIRE(physical(w), core::InputError(fmt::format("initial state at cell {} has rho {} and p {}", c, w[0], w[4])));
+    BFSI_REQUIRE(physical(w),
+                 core::InputError(fmt::format("initial state at cell {} has rho {} and p {}", c, w[0], w[4])));
     problem_.state().set_conservative(c, to_conservative(w, settings().gas));
   }
   problem_.state_changed();
@@ -36,17 +37,25 @@ void Solver::set_dirichlet(std::function<Primitive(const Vector3&, double)> exac
   problem_.boundaries().set_dirichlet(std::move(exact));
 }
 
-void Solver::set_source(const std::function<State(const Vector3&)>& source) { problem_.spatial().set_source(source); }
+void Solver::set_source(const std::function<State(const Vector3&)>& source) {
+  problem_.spatial().set_source(source);
+}
 
-void Solver::set_face_grid_speeds(std::vector<double> speeds) { problem_.spatial().set_face_grid_speeds(std::move(speeds)); }
+void Solver::set_face_grid_speeds(std::vector<double> speeds) {
+  problem_.spatial().set_face_grid_speeds(std::move(speeds));
+}
 
 void Solver::set_wall_velocity(const std::string& patch, std::span<const Vector3> velocities) {
   problem_.boundaries().set_wall_velocity(patch, velocities);
 }
 
-void Solver::compute_residual(double t) { problem_.evaluate(t, settings().order); }
+void Solver::compute_residual(double t) {
+  problem_.evaluate(t, settings().order);
+}
 
-SteadyResult Solver::solve_steady(const Monitor& monitor) { return fv::solve_steady(problem_, time_, monitor); }
+SteadyResult Solver::solve_steady(const Monitor& monitor) {
+  return fv::solve_steady(problem_, time_, monitor);
+}
 
 double Solver::stable_time_step(double cfl) {
   compute_residual(time_);
@@ -69,7 +78,9 @@ int Solver::step_dual_time(double dt) {
   return inner;
 }
 
-StepSnapshot Solver::save_step() const { return {time_, steps_, problem_.save(), dual_time_.levels()}; }
+StepSnapshot Solver::save_step() const {
+  return {time_, steps_, problem_.save(), dual_time_.levels()};
+}
 
 void Solver::restore_step(const StepSnapshot& snapshot) {
   problem_.restore(snapshot.discrete);
@@ -84,7 +95,7 @@ constexpr char kMagic[16] = "bfsi-fv-ckpt-v1";
 
 /// Binary records of a checkpoint: sizes as 64-bit integers, values as doubles, in host byte order.
 class Writer {
-public:
+ public:
   explicit Writer(std::ofstream& out) : out_(out) {}
   void integer(std::int64_t v) { out_.write(reinterpret_cast<const char*>(&v), sizeof v); }
   void real(double v) { out_.write(reinterpret_cast<const char*>(&v), sizeof v); }
@@ -99,12 +110,12 @@ public:
     }
   }
 
-private:
+ private:
   std::ofstream& out_;
 };
 
 class Reader {
-public:
+ public:
   Reader(std::ifstream& in, const std::filesystem::path& file) : in_(in), file_(file) {}
   std::int64_t integer() {
     std::int64_t v = 0;
@@ -137,7 +148,7 @@ public:
     return v;
   }
 
-private:
+ private:
   void read(void* data, std::size_t bytes) {
     in_.read(static_cast<char*>(data), static_cast<std::streamsize>(bytes));
     BFSI_REQUIRE(in_.good(), core::InputError(fmt::format("{}: checkpoint is truncated", file_.string())));
@@ -194,12 +205,12 @@ void Solver::read_checkpoint(const std::filesystem::path& file) {
   Reader r(in, file);
   const std::int64_t cells = r.integer(), faces = r.integer(), vars = r.integer();
   const double volume = r.real();
-  BFSI_REQUIRE(cells == m.n_cells() && faces == m.n_faces() && vars == problem_.state().n_vars() &&
-                   std::abs(volume - m.total_volume()) <= 1e-12 * std::abs(volume),
-               core::InputError(fmt::format("{}: the checkpoint was written for a mesh of {} cells and {} faces "
-                                            "(volume {:.10g}); this case has {} cells and {} faces (volume {:.10g})",
-                                            file.string(), cells, faces, volume, m.n_cells(), m.n_faces(),
-                                            m.total_volume())));
+  BFSI_REQUIRE(
+      cells == m.n_cells() && faces == m.n_faces() && vars == problem_.state().n_vars() &&
+          std::abs(volume - m.total_volume()) <= 1e-12 * std::abs(volume),
+      core::InputError(fmt::format("{}: the checkpoint was written for a mesh of {} cells and {} faces "
+                                   "(volume {:.10g}); this case has {} cells and {} faces (volume {:.10g})",
+                                   file.string(), cells, faces, volume, m.n_cells(), m.n_faces(), m.total_volume())));
   StepSnapshot s;
   s.time = r.real();
   s.steps = static_cast<int>(r.integer());

@@ -26,7 +26,7 @@ struct StepSnapshot {
 };
 
 class Solver {
-public:
+ public:
   /// The mesh must outlive the solver. Throws core::InputError when a patch has no boundary
   /// condition, a condition names no patch, or the mesh has an invalid element.
   Solver(const mesh::Mesh& mesh, Settings settings);
@@ -104,7 +104,7 @@ public:
   Discretisation& discretisation() { return problem_; }
   const Discretisation& discretisation() const { return problem_; }
 
-private:
+ private:
   Discretisation problem_;
   DualTimeBdf2 dual_time_;
   double time_ = 0.0;

@@ -21,11 +21,16 @@ Primitive limiter_scale(const Primitive& freestream, const IdealGas& gas) {
 
 SpatialResidual::SpatialResidual(const mesh::Mesh& mesh, const Settings& settings, const BoundaryTable& boundaries,
                                  const Primitive& freestream, int threads)
-    : mesh_(mesh), settings_(settings), boundaries_(boundaries), freestream_(freestream), threads_(threads),
+    : mesh_(mesh),
+      settings_(settings),
+      boundaries_(boundaries),
+      freestream_(freestream),
+      threads_(threads),
       lsq_(mesh, boundaries, settings.slip_wall_gradient_without_ghost),
       limiters_(mesh, settings.limiter, settings.venkatakrishnan_k, settings.reference_length,
                 limiter_scale(freestream, settings.gas)),
-      grad_(mesh.n_cells(), kNumVars), phi_(mesh.n_cells(), kNumVars),
+      grad_(mesh.n_cells(), kNumVars),
+      phi_(mesh.n_cells(), kNumVars),
       flux_(static_cast<std::size_t>(kNumVars) * static_cast<std::size_t>(mesh.n_faces()), 0.0) {}
 
 Residual SpatialResidual::make_residual(int n_vars) const {
@@ -123,7 +128,8 @@ void SpatialResidual::evaluate(const FlowState& state, double t, int order, Resi
       fv = viscous_flux(Vector3(qf[0], qf[1], qf[2]), gf.topRows<3>(), gf.row(3).transpose(), mu, k_heat, area);
       flux -= fv;
     }
-    for (int k = 0; k < kNumVars; ++k) flux_[static_cast<std::size_t>(k) * n_faces + static_cast<std::size_t>(f)] = flux[k];
+    for (int k = 0; k < kNumVars; ++k)
+      flux_[static_cast<std::size_t>(k) * n_faces + static_cast<std::size_t>(f)] = flux[k];
     if (boundary) {
       const auto b = static_cast<std::size_t>(f - n_interior);
       out.pressure_force[b] = Vector3(flux[1] + fv[1], flux[2] + fv[2], flux[3] + fv[3]) - freestream_[4] * area;

@@ -19,7 +19,7 @@ struct Residual {
 };
 
 class SpatialResidual {
-public:
+ public:
   /// The mesh, settings and boundary table must outlive the residual.
   SpatialResidual(const mesh::Mesh& mesh, const Settings& settings, const BoundaryTable& boundaries,
                   const Primitive& freestream, int threads);
@@ -38,7 +38,7 @@ public:
   /// The primitive-variable gradients of `state` into `out` (leaves the residual's own scratch alone).
   void gradients(const FlowState& state, double t, GradientField& out) const;
 
-private:
+ private:
   const mesh::Mesh& mesh_;
   const Settings& settings_;
   const BoundaryTable& boundaries_;

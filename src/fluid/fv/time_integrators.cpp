@@ -23,7 +23,8 @@ void rk3_stage(Discretisation& problem, const std::vector<double>& u0, int stage
   for (Index c = 0; c < m.n_cells(); ++c) {
     const double factor = dt_of(c) / m.cell_volume(c);
     for (int k = 0; k < kNumVars; ++k) {
-      const std::size_t i = static_cast<std::size_t>(k) * static_cast<std::size_t>(m.n_cells()) + static_cast<std::size_t>(c);
+      const std::size_t i =
+          static_cast<std::size_t>(k) * static_cast<std::size_t>(m.n_cells()) + static_cast<std::size_t>(c);
       u.data()[i] = kRk3Weights[stage][0] * u0[i] + kRk3Weights[stage][1] * (u(k, c) - factor * r.values(k, c));
     }
   }
@@ -48,8 +49,7 @@ SteadyResult solve_steady(Discretisation& problem, double t, const Monitor& moni
   std::vector<State> rhs(static_cast<std::size_t>(m.n_cells()));
   std::vector<double> lift, drag;  // the last coefficient_window iterations
   // A density residual at round-off of the free-stream mass flux per unit volume is converged.
-  const double round_off =
-      1e-13 * inf[0] * (velocity(inf).norm() + sound_speed(inf, s.gas)) / s.reference_length;
+  const double round_off = 1e-13 * inf[0] * (velocity(inf).norm() + sound_speed(inf, s.gas)) / s.reference_length;
   int order = s.order;
   for (int it = 0; it < s.max_iterations; ++it) {
     order = it < s.first_order_iterations ? 1 : s.order;
@@ -99,9 +99,12 @@ SteadyResult solve_steady(Discretisation& problem, double t, const Monitor& moni
       // slowly at a very large CFL number) or when updates are damped.
       if (it > 0) {
         const double previous = result.history[result.history.size() - 2];
-        if (norms.density() > 2.0 * previous) cfl = std::max(s.cfl, 0.5 * cfl);
-        else if (norms.density() > previous) cfl = std::max(s.cfl, 0.7 * cfl);
-        else cfl = std::min(s.cfl_max, cfl * s.cfl_growth);
+        if (norms.density() > 2.0 * previous)
+          cfl = std::max(s.cfl, 0.5 * cfl);
+        else if (norms.density() > previous)
+          cfl = std::max(s.cfl, 0.7 * cfl);
+        else
+          cfl = std::min(s.cfl_max, cfl * s.cfl_growth);
       }
       for (Index c = 0; c < m.n_cells(); ++c) rhs[static_cast<std::size_t>(c)] = -problem.residual().cell(c);
       const int damped = problem.implicit_update(t, order, rhs, cfl, 0.0, 0.0);

@@ -14,8 +14,8 @@ struct SteadyResult {
   int iterations = 0;
   bool converged = false;
   bool coefficients_converged = false;  ///< stopped by Settings::coefficient_tolerance
-  double residual_drop = 1.0;  ///< last density residual / the largest of the first iterations
-  std::vector<double> history;  ///< density residual per iteration
+  double residual_drop = 1.0;           ///< last density residual / the largest of the first iterations
+  std::vector<double> history;          ///< density residual per iteration
 };
 
 /// Called every iteration with (iteration, norms); return false to stop.
@@ -49,7 +49,7 @@ BdfCoefficients bdf_coefficients(double dt, double dt_previous, bool has_previou
 /// iterations with the settings' pseudo-time solver, at most Settings::inner_iterations of them, until
 /// the unsteady residual has dropped by Settings::inner_tolerance.
 class DualTimeBdf2 {
-public:
+ public:
   /// Advances the problem from t to t + dt; returns the pseudo-time iterations done.
   int step(Discretisation& problem, double t, double dt);
   const TimeLevels& levels() const { return levels_; }
@@ -57,7 +57,7 @@ public:
   /// Forgets the previous level (a new initial condition).
   void reset() { levels_ = TimeLevels{}; }
 
-private:
+ private:
   TimeLevels levels_;
 };
 
