@@ -19,10 +19,6 @@ bfsi_add_test(test_fv_low_mach
   SOURCES test_low_mach.cpp
   DEPS bfsi_fluid
   LABELS verification)
-bfsi_add_test(test_fv_low_mach_open
-  SOURCES test_low_mach_open.cpp
-  DEPS bfsi_fluid
-  LABELS open)
 if(TARGET bfsi)
   bfsi_add_test(test_fv_cases SOURCES test_fv_cases.cpp DEPS nlohmann_json::nlohmann_json LABELS verification)
   target_compile_definitions(test_fv_cases PRIVATE BFSI_EXECUTABLE="$<TARGET_FILE:bfsi>")

@@ -1,8 +1,9 @@
 #pragma once
-// Shared set-up of the low-Mach tests. Low-Mach (all-speed) treatment: the inviscid NACA 0012 at alpha 2 deg and M 0.1,
-// 0.01, 0.001 on the coarse mesh of cases/fv/naca0012.toml, first order, Roe. With the Weiss-Smith preconditioned
-// pseudo time and dissipation the solution does not depend on M: C_L agrees and the pressure fluctuations scale with
-// M^2 (Guillard and Viozat 1999: (p_max - p_min) / (rho u^2) stays O(1)). Plain Roe does neither.
+// Shared set-up of the low-Mach tests. Low-Mach (all-speed) treatment: the inviscid NACA 0012 at alpha 2 deg and
+// M 0.5 down to 0.001 on the coarse mesh of cases/fv/naca0012.toml (1976 cells), Roe, first or second order (20
+// first-order iterations, then second order without a limiter). With the Weiss-Smith preconditioned pseudo time and
+// dissipation the solution does not depend on M: C_L agrees and the pressure fluctuations scale with M^2 (Guillard and
+// Viozat 1999: (p_max - p_min) / (rho u^2) stays O(1)). Plain Roe does neither.
 #include <algorithm>
 #include <cmath>
 
@@ -25,10 +26,12 @@ inline const mesh::Mesh& naca_mesh() {
   return m;
 }
 
-inline LowMachResult solve_low_mach(double mach, bool preconditioned) {
+inline LowMachResult solve_low_mach(double mach, bool preconditioned, int order = 2) {
   Settings s;
   s.flux = FluxScheme::roe;
-  s.order = 1;
+  s.order = order;
+  s.limiter = Limiter::none;
+  s.first_order_iterations = order == 2 ? 20 : 0;
   s.freestream.mach = mach;
   s.freestream.alpha_deg = 2.0;
   s.scheme = TimeScheme::implicit;
@@ -36,7 +39,7 @@ inline LowMachResult solve_low_mach(double mach, bool preconditioned) {
   s.cfl = 5.0;
   s.cfl_growth = 1.5;
   s.cfl_max = 1e5;
-  s.max_iterations = 250;
+  s.max_iterations = 300;
   s.tolerance = 1e-8;
   s.threads = 1;
   s.boundaries = {{"wall", BoundaryType::slip_wall}, {"farfield", BoundaryType::farfield}};

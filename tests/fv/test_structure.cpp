@@ -232,3 +232,58 @@ TEST(FvPreconditioning, PreconditionedRoeDissipationIsRoesAtTheSoundSpeed) {
   // Consistency: no dissipation between equal states, whatever Ur.
   EXPECT_LT(preconditioned_roe_dissipation(l, l, n, 0.0, 10.0, gas, options).cwiseAbs().maxCoeff(), 1e-9);
 }
+
+TEST(FvPreconditioning, PreconditionedRoeDissipationIsPTimesAbsOfPInverseA) {
+  // At a low reference velocity the closed form equals P |P^-1 A| dU with the eigen-decomposition of
+  // P^-1 A (A the Jacobian at the Roe average, P the Weiss-Smith matrix), entropy fixes off.
+  IdealGas gas;
+  Primitive l, r;
+  l << 1.2, 3.0, 1.0, 0.0, 1.0e5;
+  r << 1.2001, 2.9, 1.1, 0.0, 1.00002e5;
+  const Vector3 n(0.6, 0.8, 0.0);
+  FluxOptions options;
+  options.entropy_fix = 0.0;
+  options.entropy_fix_linear = 0.0;
+  const double floor = 2.0;
+  const double sl = std::sqrt(l[0]), sr = std::sqrt(r[0]);
+  Primitive a;
+  a[0] = sl * sr;
+  for (int k = 1; k < 4; ++k) a[k] = (sl * l[k] + sr * r[k]) / (sl + sr);
+  const double h = (sl * total_enthalpy(l, gas) + sr * total_enthalpy(r, gas)) / (sl + sr);
+  const double q2 = a.segment<3>(1).squaredNorm();
+  a[4] = (gas.gamma - 1.0) / gas.gamma * a[0] * (h - 0.5 * q2);
+  const double ur = std::min(sound_speed(a, gas), std::max(std::sqrt(q2), floor));
+  const State ua = to_conservative(a, gas);
+  Block jacobian;
+  for (int k = 0; k < kNumVars; ++k) {
+    State up = ua, um = ua;
+    const double eps = 1e-6 * (std::abs(ua[k]) + 1.0);
+    up[k] += eps;
+    um[k] -= eps;
+    jacobian.col(k) =
+        (euler_flux(to_primitive(up, gas), n, 0.0, gas) - euler_flux(to_primitive(um, gas), n, 0.0, gas)) / (2 * eps);
+  }
+  const Block p = preconditioning_matrix(a, ur, gas);
+  const Eigen::EigenSolver<Block> eigen(Block(p.inverse() * jacobian));
+  const auto vectors = eigen.eigenvectors();
+  const Eigen::Matrix<std::complex<double>, kNumVars, 1> abs_values =
+      eigen.eigenvalues().cwiseAbs().cast<std::complex<double>>();
+  const Block abs_matrix = (vectors * abs_values.asDiagonal() * vectors.inverse()).real();
+  const State expected = p * abs_matrix * (to_conservative(r, gas) - to_conservative(l, gas));
+  const State got = preconditioned_roe_dissipation(l, r, n, 0.0, floor, gas, options);
+  EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 1e-5 * expected.cwiseAbs().maxCoeff());
+  // The preconditioned wave speeds are O(Ur), not O(c).
+  EXPECT_LT(eigen.eigenvalues().cwiseAbs().maxCoeff(), 3.0 * ur);
+}
+
+TEST(FvBlockSystem, GmresStopsOnANonFiniteSystem) {
+  // A NaN in the matrix (the Jacobian of a diverging solution) is an error, not a crash.
+  BlockSystem a({{1}, {0}});
+  a.set_zero();
+  a.diagonal(0) = Block::Identity();
+  a.diagonal(1) = Block::Identity();
+  a.block(0, 1) = Block::Constant(std::nan(""));
+  a.factorize();
+  Eigen::VectorXd b = Eigen::VectorXd::Ones(2 * kNumVars), x;
+  EXPECT_THROW(a.gmres(b, x, 1e-8, 20, 20), core::RuntimeError);
+}

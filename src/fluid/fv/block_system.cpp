@@ -1,8 +1,8 @@
 // Block-sparse systems: ILU(0) and GMRES (Saad, Iterative Methods for Sparse Linear Systems, 6.5 and 10.3).
 #include "fluid/fv/block_system.hpp"
 
-#include <Eigen/LU>
 #include <fmt/format.h>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +27,9 @@ BlockSystem::BlockSystem(const std::vector<std::vector<int>>& neighbours) {
   blocks_.assign(column_.size(), Block::Zero());
 }
 
-void BlockSystem::set_zero() { std::fill(blocks_.begin(), blocks_.end(), Block::Zero()); }
+void BlockSystem::set_zero() {
+  std::fill(blocks_.begin(), blocks_.end(), Block::Zero());
+}
 
 Block& BlockSystem::block(int i, int j) {
   const auto first = column_.begin() + row_start_[static_cast<std::size_t>(i)];
@@ -43,8 +45,8 @@ void BlockSystem::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   for (int i = 0; i < n; ++i) {
     Eigen::Matrix<double, kNumVars, 1> sum = Eigen::Matrix<double, kNumVars, 1>::Zero();
     for (int k = row_start_[static_cast<std::size_t>(i)]; k < row_start_[static_cast<std::size_t>(i) + 1]; ++k) {
-      sum.noalias() += blocks_[static_cast<std::size_t>(k)] *
-                       x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+      sum.noalias() +=
+          blocks_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
     }
     y.segment<kNumVars>(kNumVars * i) = sum;
   }
@@ -60,7 +62,8 @@ void BlockSystem::factorize() {
       const int k = column_[static_cast<std::size_t>(kk)];
       if (k >= i) break;
       // L_ik = A_ik U_kk^-1; then A_ij -= L_ik U_kj for the j > k of row i that row k also has.
-      lu_[static_cast<std::size_t>(kk)] = lu_[static_cast<std::size_t>(kk)] * inverse_diag_[static_cast<std::size_t>(k)];
+      lu_[static_cast<std::size_t>(kk)] =
+          lu_[static_cast<std::size_t>(kk)] * inverse_diag_[static_cast<std::size_t>(k)];
       const Block lik = lu_[static_cast<std::size_t>(kk)];
       int kj = diag_[static_cast<std::size_t>(k)] + 1;
       const int kend = row_start_[static_cast<std::size_t>(k) + 1];
@@ -72,7 +75,8 @@ void BlockSystem::factorize() {
         }
       }
     }
-    inverse_diag_[static_cast<std::size_t>(i)] = lu_[static_cast<std::size_t>(diag_[static_cast<std::size_t>(i)])].inverse();
+    inverse_diag_[static_cast<std::size_t>(i)] =
+        lu_[static_cast<std::size_t>(diag_[static_cast<std::size_t>(i)])].inverse();
   }
 }
 
@@ -82,14 +86,16 @@ void BlockSystem::precondition(const Eigen::VectorXd& b, Eigen::VectorXd& x) con
   for (int i = 0; i < n; ++i) {
     Eigen::Matrix<double, kNumVars, 1> sum = x.segment<kNumVars>(kNumVars * i);
     for (int k = row_start_[static_cast<std::size_t>(i)]; k < diag_[static_cast<std::size_t>(i)]; ++k) {
-      sum.noalias() -= lu_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+      sum.noalias() -=
+          lu_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
     }
     x.segment<kNumVars>(kNumVars * i) = sum;
   }
   for (int i = n - 1; i >= 0; --i) {
     Eigen::Matrix<double, kNumVars, 1> sum = x.segment<kNumVars>(kNumVars * i);
     for (int k = diag_[static_cast<std::size_t>(i)] + 1; k < row_start_[static_cast<std::size_t>(i) + 1]; ++k) {
-      sum.noalias() -= lu_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+      sum.noalias() -=
+          lu_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
     }
     x.segment<kNumVars>(kNumVars * i) = inverse_diag_[static_cast<std::size_t>(i)] * sum;
   }
@@ -131,6 +137,9 @@ int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::V
         w -= h(i, j) * v[static_cast<std::size_t>(i)];
       }
       h(j + 1, j) = w.norm();
+      BFSI_REQUIRE(std::isfinite(h(j + 1, j)),
+                   core::RuntimeError("GMRES: the linear system has non-finite entries (the Jacobian of a diverging "
+                                      "solution); lower the CFL number or start at first order"));
       if (h(j + 1, j) > 0.0) v[static_cast<std::size_t>(j) + 1] = w / h(j + 1, j);
       for (int i = 0; i < j; ++i) {  // Givens rotations
         const double t = cs[i] * h(i, j) + sn[i] * h(i + 1, j);

@@ -14,7 +14,11 @@ namespace bfsi::fluid::fv {
 FarFieldCondition::FarFieldCondition(const Settings& settings, const Primitive& freestream)
     : freestream_(freestream),
       gas_(settings.gas),
-      characteristic_(settings.characteristic_farfield),
+      // Preconditioned runs take the flux against the reference state: its dissipation P |P^-1 A| picks
+      // the incoming characteristics of the preconditioned (pseudo-time) system. The Riemann-invariant
+      // state picks those of the physical system, which at low Mach number makes second-order steady
+      // solves diverge from the far field (docs/fv.md).
+      characteristic_(settings.characteristic_farfield && !settings.preconditioning.enabled),
       vortex_(settings.farfield_vortex),
       vortex_centre_(settings.farfield_vortex_centre),
       alpha_rad_(settings.freestream.alpha_deg * std::numbers::pi / 180.0) {}

@@ -23,8 +23,8 @@ TimeScheme parse_time_scheme(const std::string& name);
 
 /// The linear solver of an implicit pseudo-time step.
 enum class LinearSolver {
-  lusgs,  ///< matrix-free LU-SGS on a scalar-dissipation Jacobian (one forward and one backward sweep)
-  gmres,  ///< first-order Jacobian (finite differences of the flux, 5x5 blocks), GMRES + block ILU(0)
+  lusgs,          ///< matrix-free LU-SGS on a scalar-dissipation Jacobian (one forward and one backward sweep)
+  gmres,          ///< first-order Jacobian (finite differences of the flux, 5x5 blocks), GMRES + block ILU(0)
   newton_krylov,  ///< Jacobian-free Newton-Krylov: GMRES on the exact (second-order) residual's
                   ///< directional derivative, preconditioned with the block ILU(0) of the first-order Jacobian
 };
@@ -50,9 +50,9 @@ struct FreeStream {
 struct BoundarySpec {
   std::string patch;
   BoundaryType type = BoundaryType::farfield;
-  double pressure = 0.0;     ///< outflow: static pressure; inflow: total pressure (Pa)
-  double temperature = 0.0;  ///< inflow: total temperature; isothermal wall: wall temperature (K)
-  Vector3 direction = Vector3::UnitX();  ///< inflow direction
+  double pressure = 0.0;                    ///< outflow: static pressure; inflow: total pressure (Pa)
+  double temperature = 0.0;                 ///< inflow: total temperature; isothermal wall: wall temperature (K)
+  Vector3 direction = Vector3::UnitX();     ///< inflow direction
   Vector3 wall_velocity = Vector3::Zero();  ///< no-slip walls: wall velocity; inflow_velocity: (peak) velocity
   /// inflow_velocity: "uniform", or "parabolic" (u 4 s (1 - s), s from profile_bounds along profile_axis).
   std::string profile = "uniform";
@@ -70,6 +70,7 @@ struct Settings {
   Limiter limiter = Limiter::venkatakrishnan;
   double venkatakrishnan_k = 5.0;
   /// Far field by the Riemann-invariant state (true) or by the flux against the free stream (false).
+  /// Preconditioned runs always use the flux against the free stream.
   bool characteristic_farfield = true;
   /// 2D lifting bodies: the far-field reference state is the free stream plus the compressible point
   /// vortex of the current lift (Usab and Murman 1983), centred at farfield_vortex_centre.
@@ -83,12 +84,12 @@ struct Settings {
   PreconditioningOptions preconditioning;
 
   TimeScheme scheme = TimeScheme::implicit;
-  double cfl = 5.0;               ///< starting CFL number (pseudo-time for implicit schemes)
-  double cfl_max = 1000.0;        ///< implicit: largest CFL of the ramp
-  double cfl_growth = 1.2;        ///< implicit: factor per iteration
-  int first_order_iterations = 0; ///< steady: first-order iterations before the second-order ones
-  int max_iterations = 5000;      ///< steady: pseudo-time iterations
-  double tolerance = 1e-8;        ///< steady: drop of the density residual
+  double cfl = 5.0;                ///< starting CFL number (pseudo-time for implicit schemes)
+  double cfl_max = 1000.0;         ///< implicit: largest CFL of the ramp
+  double cfl_growth = 1.2;         ///< implicit: factor per iteration
+  int first_order_iterations = 0;  ///< steady: first-order iterations before the second-order ones
+  int max_iterations = 5000;       ///< steady: pseudo-time iterations
+  double tolerance = 1e-8;         ///< steady: drop of the density residual
   /// steady: also converged when C_L and C_D have each varied by less than this (absolute) over the
   /// last coefficient_window iterations (a Cauchy criterion on the loads; 0: off)
   double coefficient_tolerance = 0.0;
@@ -98,9 +99,9 @@ struct Settings {
   int inner_iterations = 40;      ///< dual time: most pseudo-time iterations per physical step
   double inner_tolerance = 1e-3;  ///< dual time: drop of the unsteady residual per physical step
   LinearSolver linear_solver = LinearSolver::gmres;
-  int krylov_iterations = 30;     ///< gmres: most iterations per pseudo-time step
-  double krylov_tolerance = 0.05; ///< gmres: relative drop of the linear residual
-  int threads = 0;                ///< 0: OpenMP's default
+  int krylov_iterations = 30;      ///< gmres: most iterations per pseudo-time step
+  double krylov_tolerance = 0.05;  ///< gmres: relative drop of the linear residual
+  int threads = 0;                 ///< 0: OpenMP's default
 
   std::vector<std::string> load_patches;  ///< empty: every wall patch
   Vector3 moment_point = Vector3(0.25, 0.0, 0.0);

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
 #include "core/log.hpp"
 
 namespace bfsi::fluid::fv {
@@ -13,6 +16,10 @@ namespace {
 /// SSP-RK3 weights (Shu and Osher 1988): U^(k) = w0 U^n + w1 (U^(k-1) - dt/V R(U^(k-1))).
 constexpr double kRk3Weights[3][2] = {{0.0, 1.0}, {0.75, 0.25}, {1.0 / 3.0, 2.0 / 3.0}};
 constexpr double kRk3StageTime[3] = {0.0, 1.0, 0.5};
+
+/// A steady run whose density residual exceeds its start-up value (the largest of the first ten
+/// iterations, the impulsive start) by this factor is diverging, even while the state is still finite.
+constexpr double kDivergenceFactor = 1e3;
 
 /// One SSP-RK3 stage update with per-cell step dt(c).
 template <class StepOf>
@@ -57,6 +64,12 @@ SteadyResult solve_steady(Discretisation& problem, double t, const Monitor& moni
     const ResidualNorms norms = problem.residual_norms();
     problem.check_finite(norms, it, t);
     if (it < 10 || it == s.first_order_iterations) reference = std::max(reference, norms.density());
+    if (norms.density() > kDivergenceFactor * reference) {
+      throw core::RuntimeError(fmt::format(
+          "fv: diverged at iteration {}: the density residual {:.3g} is more than {:g} times its start-up value "
+          "{:.3g}; lower fluid.fv.time.cfl_max or run more first-order iterations",
+          it, norms.density(), kDivergenceFactor, reference));
+    }
     result.history.push_back(norms.density());
     result.iterations = it;
     result.residual_drop = reference > 0.0 ? norms.density() / reference : 0.0;
