@@ -16,7 +16,8 @@ grep -v '^\s*#' tests/regression/cases.txt | while read -r name command file res
 import json, sys
 summary = json.load(open(sys.argv[1]))
 # Only the results: what a run computed, not when, where or how fast.
-keep = {k: summary[k] for k in ("responses", "frequencies_hz", "mass_kg", "strip_model", "modes_source") if k in summary}
+keep = {k: summary[k] for k in ("responses", "frequencies_hz", "mass_kg", "strip_model", "modes_source", "cl", "cd",
+                               "cm", "iterations", "steps") if k in summary}
 keep = {"command": sys.argv[3].strip(), **keep}
 with open(sys.argv[2], "w") as out:
     json.dump(keep, out, indent=2, sort_keys=True)

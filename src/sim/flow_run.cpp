@@ -19,6 +19,7 @@
 #include "fluid/fv/solver.hpp"
 #include "fluid/fv/vtu.hpp"
 #include "io/files.hpp"
+#include "sim/flow_statistics.hpp"
 
 namespace bfsi::sim {
 
@@ -73,6 +74,34 @@ class FieldSeries {
   std::filesystem::path folder_;
   std::vector<std::pair<double, std::string>> frames_;
 };
+
+/// The periodic figures of an unsteady run over fluid.fv.output.analysis_start to its end (0: its
+/// second half), from the run's histories (a continued run's included).
+nlohmann::json periodic_json(const io::Case& config, const io::RunFolder& folder, const fv::Solver& solver) {
+  double start = config.real("fluid.fv.output.analysis_start");
+  if (start == 0.0) start = 0.5 * solver.time();
+  const double speed = fv::velocity(solver.freestream()).norm();
+  const PeriodicFlowFigures f = analyse_periodic_flow(folder.file("history.csv"), folder.file("probes.csv"), start,
+                                                      solver.settings().reference_length, speed);
+  if (f.window_end <= f.window_start) {
+    return {{"empty", fmt::format("fewer than three steps after t = {} s (fluid.fv.output.analysis_start)", start)}};
+  }
+  nlohmann::json j = {{"window", {f.window_start, f.window_end}},
+                      {"cl_max", f.cl_max},
+                      {"cl_min", f.cl_min},
+                      {"cl_mean", f.cl_mean},
+                      {"cl_amplitude", f.cl_amplitude},
+                      {"cd_max", f.cd_max},
+                      {"cd_min", f.cd_min},
+                      {"cd_mean", f.cd_mean},
+                      {"frequency", f.frequency},
+                      {"strouhal", f.strouhal},
+                      {"periods", f.periods}};
+  if (!f.half_period_pressures.empty()) {
+    j["half_period_after_cl_max"] = {{"time", f.half_period_time}, {"probe_pressures", f.half_period_pressures}};
+  }
+  return j;
+}
 
 /// The probe points of fluid.fv.output.probes and probe_line.
 std::vector<Vector3> probe_points(const io::Case& config) {
@@ -259,6 +288,7 @@ int run_flow(const io::Case& config, const mesh::Mesh& m, const io::RunFolder& f
       progress.finish();
       summary["steps"] = solver.physical_steps();
       summary["time"] = solver.time();
+      summary["periodic"] = periodic_json(config, folder, solver);
     }
   } catch (const core::RuntimeError& e) {
     // Keep what the run wrote; the summary says where it stopped.

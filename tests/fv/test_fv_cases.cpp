@@ -43,8 +43,7 @@ std::string source(const std::string& file) {
 TEST(FvCases, EveryShippedCaseRunsShortened) {
   const fs::path dir = scratch("all");
   // Shortened: a few iterations (steady) or steps (unsteady), and the coarse level of the NACA family.
-  const std::string shorten =
-      " --set fluid.fv.time.max_iterations=4 --set fluid.fv.time.first_order_iterations=2 --set fluid.fv.time.steps=0";
+  const std::string shorten = " --set fluid.fv.time.max_iterations=4 --set fluid.fv.time.first_order_iterations=2";
   int n = 0;
   for (const auto& entry : fs::directory_iterator(source("cases/fv"))) {
     if (entry.path().extension() != ".toml") continue;
@@ -60,7 +59,12 @@ TEST(FvCases, EveryShippedCaseRunsShortened) {
       continue;
     }
     std::string extra = shorten;
+    // Unsteady cases (a physical time step) run two steps, steady ones four iterations.
+    const bool unsteady = content.find("\ntime_step") != std::string::npos;
+    if (unsteady) extra += " --set fluid.fv.time.steps=2";
     if (name.rfind("naca0012", 0) == 0) extra += " --set mesh.naca0012.refinement=0";
+    if (name.rfind("schaefer_turek", 0) == 0)
+      extra += " --set mesh.channel_cylinder.size=0.04 --set mesh.channel_cylinder.cylinder_size=0.01";
     const fs::path out = dir / name;
     const auto r = flow(entry.path().string() + " --out " + out.string() + extra, dir);
     ASSERT_EQ(r.code, 0) << name << ": " << r.err;
@@ -68,7 +72,7 @@ TEST(FvCases, EveryShippedCaseRunsShortened) {
     EXPECT_EQ(s["status"], "completed") << name;
     EXPECT_TRUE(std::isfinite(s["cd"].get<double>())) << name;
     EXPECT_TRUE(fs::exists(out / "checkpoint.bin")) << name;
-    EXPECT_TRUE(fs::exists(out / "fields" / "flow.vtu")) << name;
+    EXPECT_TRUE(fs::exists(out / "fields" / "flow.pvd")) << name;
     ++n;
   }
   EXPECT_GE(n, 6);

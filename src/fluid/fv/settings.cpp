@@ -169,6 +169,9 @@ void declare_schema(io::Schema& schema) {
       .doc("Points x, y, z (three numbers each) where the state is sampled: probes.csv per step, summary.json at the end");
   schema.add_reals("fluid.fv.output.probe_line", {}).doc(
       "A line of probes: x0, y0, z0, x1, y1, z1, n (n points from the first end to the second), added to probes");
+  schema.add_real("fluid.fv.output.analysis_start", 0.0).non_negative().unit("s")
+      .doc("Unsteady: start of the periodic figures in summary.json (lift and drag extremes, frequency, Strouhal "
+           "number; 0: the second half of the run)");
   schema.add_integer("fluid.fv.output.checkpoint_interval", 0).range(0, 100000000)
       .doc("Unsteady: physical steps between checkpoints (checkpoint.bin; 0: only at the end)");
 
