@@ -7,8 +7,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 #include "core/error.hpp"
+#include "fluid/fv/pseudo_time.hpp"
 #include "fluid/fv/solver.hpp"
 #include "mesh/gmsh_io.hpp"
 
@@ -286,4 +288,35 @@ TEST(FvBlockSystem, GmresStopsOnANonFiniteSystem) {
   a.factorize();
   Eigen::VectorXd b = Eigen::VectorXd::Ones(2 * kNumVars), x;
   EXPECT_THROW(a.gmres(b, x, 1e-8, 20, 20), core::RuntimeError);
+}
+
+TEST(FvPreconditioning, DualTimeReferenceVelocityHasTheUnsteadyLimit) {
+  // Venkateswaran and Merkle: in dual time Ur >= L / (pi dt); the face radii show it. A uniform flow at
+  // M 0.01 in a slip-wall box: without a physical step (steady) Ur = |u| and the radius is about
+  // 2 |u| |S|; with dt such that L / (pi dt) = 20 |u| the radius is about 20 |u| |S|; with a tiny dt Ur
+  // is capped at c: the plain |u| + c.
+  const mesh::Mesh m = box(4);
+  Settings s = box_settings(BoundaryType::slip_wall);
+  s.freestream.mach = 0.01;
+  s.freestream.alpha_deg = 0.0;
+  s.preconditioning.enabled = true;
+  s.reference_length = 1.0;
+  const Primitive inf = s.freestream.primitive(s.gas);
+  const double u = velocity(inf).norm(), c = sound_speed(inf, s.gas);
+  FlowState state(m.n_cells(), kNumVars);
+  for (mesh::Index k = 0; k < m.n_cells(); ++k) state.set_conservative(k, to_conservative(inf, s.gas));
+  state.update_primitives(s.gas, 1);
+  const BoundaryTable table(m, s, inf);
+  PseudoTimeOperator op(m, s, inf, 1);
+  auto radius_per_area = [&](double dt) {
+    op.update(state, table, FaceSpeeds{}, 0.0, 1.0, dt, 0.0);
+    const mesh::Index f = 0;  // an interior face
+    return op.convective_radius(f) / m.face_area_magnitude(f);
+  };
+  const double q = std::abs(velocity(inf).dot(m.face_area(0) / m.face_area_magnitude(0)));
+  EXPECT_NEAR(radius_per_area(0.0), preconditioned_radius(q, c, u), 1e-9 * c);
+  const double dt = 1.0 / (std::numbers::pi * 20.0 * u);
+  EXPECT_NEAR(radius_per_area(dt), preconditioned_radius(q, c, 20.0 * u), 1e-9 * c);
+  EXPECT_NEAR(radius_per_area(1e-9), q + c, 1e-9 * c);
+  EXPECT_LT(radius_per_area(0.0), 2.1 * u);
 }
