@@ -114,10 +114,18 @@ int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::V
   const double b_norm = b.norm();
   if (b_norm == 0.0) return 0;
   const int m = std::max(1, restart);
-  std::vector<Eigen::VectorXd> v(static_cast<std::size_t>(m) + 1), z(static_cast<std::size_t>(m));
+  // The Krylov vectors live as long as the matrix: allocating them anew for every solve costs page
+  // faults (they are large enough for mmap) that showed as 5-10 % of a dual-time run.
+  std::vector<Eigen::VectorXd>& v = krylov_basis_;
+  std::vector<Eigen::VectorXd>& z = preconditioned_basis_;
+  v.resize(static_cast<std::size_t>(m) + 1);
+  z.resize(static_cast<std::size_t>(m));
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m + 1, m);
   Eigen::VectorXd cs(m), sn(m), g(m + 1);
-  Eigen::VectorXd r(size), w(size);
+  Eigen::VectorXd& r = residual_;
+  Eigen::VectorXd& w = product_;
+  r.resize(size);
+  w.resize(size);
   int total = 0;
   while (total < max_iterations) {
     apply(x, r);

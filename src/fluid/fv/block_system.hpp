@@ -47,6 +47,9 @@ private:
   std::vector<int> row_start_, column_, diag_;
   std::vector<Block> blocks_, lu_;
   std::vector<Block> inverse_diag_;
+  // GMRES work space, kept between solves.
+  mutable std::vector<Eigen::VectorXd> krylov_basis_, preconditioned_basis_;
+  mutable Eigen::VectorXd residual_, product_;
 };
 
 }  // namespace bfsi::fluid::fv
