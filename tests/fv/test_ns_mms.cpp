@@ -7,13 +7,15 @@
 // terms are as large as the convective ones. The source term S = div F(w(x)) is formed from the
 // exact physical flux F = F_inviscid - F_viscous, built from the analytic fields and their analytic
 // gradients, differentiated once more by a fourth-order central difference (step 1e-3, error below
-// 1e-9: far below the discretisation errors measured here).
+// 1e-9: far below the discretisation errors measured here). BFSI_MMS_128=1 adds a fourth mesh, n = 128
+// (several minutes), to show the asymptotic orders.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <numbers>
 
@@ -54,9 +56,16 @@ struct Field {
       const double theta = t.k * kPi * argument(t, x, y);
       const double df = t.amp * t.k * kPi * (t.sine ? std::cos(theta) : -std::sin(theta));
       switch (t.arg) {
-        case Term::Arg::x: g.x() += df; break;
-        case Term::Arg::y: g.y() += df; break;
-        case Term::Arg::xy: g.x() += df * y; g.y() += df * x; break;
+        case Term::Arg::x:
+          g.x() += df;
+          break;
+        case Term::Arg::y:
+          g.y() += df;
+          break;
+        case Term::Arg::xy:
+          g.x() += df * y;
+          g.y() += df * x;
+          break;
       }
     }
     return g;
@@ -98,10 +107,10 @@ struct Manufactured {
     grad_u.row(0) = u.gradient(x, y).transpose();
     grad_u.row(1) = v.gradient(x, y).transpose();
     const double temp = temperature(w, gas);
-    const Vector3 grad_t = (p.gradient(x, y) - temp * gas.gas_constant * rho.gradient(x, y)) / (w[0] * gas.gas_constant);
+    const Vector3 grad_t =
+        (p.gradient(x, y) - temp * gas.gas_constant * rho.gradient(x, y)) / (w[0] * gas.gas_constant);
     const double mu = viscosity(temp, gas);
-    return euler_flux(w, n, 0.0, gas) -
-           viscous_flux(velocity(w), grad_u, grad_t, mu, conductivity(mu, gas), n);
+    return euler_flux(w, n, 0.0, gas) - viscous_flux(velocity(w), grad_u, grad_t, mu, conductivity(mu, gas), n);
   }
 
   /// S = d F_x / dx + d F_y / dy by fourth-order central differences of the exact flux.
@@ -109,9 +118,7 @@ struct Manufactured {
     constexpr double h = 1e-3;
     State s = State::Zero();
     for (int j = 0; j < 2; ++j) {
-      auto at = [&](double offset) {
-        return j == 0 ? flux(c.x() + offset, c.y(), 0) : flux(c.x(), c.y() + offset, 1);
-      };
+      auto at = [&](double offset) { return j == 0 ? flux(c.x() + offset, c.y(), 0) : flux(c.x(), c.y() + offset, 1); };
       s += (-at(2 * h) + 8.0 * at(h) - 8.0 * at(-h) + at(-2 * h)) / (12.0 * h);
     }
     return s;
@@ -146,7 +153,7 @@ Errors solve_mms(mesh::CellType type, int n, double jitter, FluxScheme flux) {
   s.cfl = 10.0;
   s.cfl_growth = 2.0;
   s.cfl_max = 1e6;
-  s.max_iterations = 300;
+  s.max_iterations = 1000;
   s.tolerance = 1e-10;
   s.krylov_iterations = 30;
   s.krylov_tolerance = 0.01;
@@ -174,14 +181,11 @@ Errors solve_mms(mesh::CellType type, int n, double jitter, FluxScheme flux) {
   return e;
 }
 
-/// Smallest observed orders asserted on the finest pair of meshes.
-struct MinimumOrders {
-  double rho = 1.8, u = 1.8, p = 1.8;
-};
-
-void mms_order_study(const std::string& label, mesh::CellType type, double jitter, FluxScheme flux,
-                     MinimumOrders minimum = {}) {
-  const std::vector<int> sizes{16, 32, 64};
+/// The study on n = 16, 32, 64 (and 128 with BFSI_MMS_128); the observed order of the finest pair of
+/// meshes must reach the theoretical 2 within 0.2 for density, velocity and pressure.
+void mms_order_study(const std::string& label, mesh::CellType type, double jitter, FluxScheme flux) {
+  std::vector<int> sizes{16, 32, 64};
+  if (std::getenv("BFSI_MMS_128") != nullptr) sizes.push_back(128);
   std::vector<double> h, e_rho, e_u, e_p;
   for (int n : sizes) {
     const Errors e = solve_mms(type, n, jitter, flux);
@@ -198,9 +202,9 @@ void mms_order_study(const std::string& label, mesh::CellType type, double jitte
     if (i > 0) std::cout << fmt::format("   orders {:.2f} {:.2f} {:.2f}", p_rho[i - 1], p_u[i - 1], p_p[i - 1]);
     std::cout << "\n";
   }
-  EXPECT_GE(p_rho.back(), minimum.rho);
-  EXPECT_GE(p_u.back(), minimum.u);
-  EXPECT_GE(p_p.back(), minimum.p);
+  EXPECT_GE(p_rho.back(), 1.8);
+  EXPECT_GE(p_u.back(), 1.8);
+  EXPECT_GE(p_p.back(), 1.8);
 }
 
 }  // namespace
@@ -209,16 +213,15 @@ TEST(FvNavierStokesMms, SecondOrderOnTriangles) {
   mms_order_study("triangles", mesh::CellType::triangle, 0.0, FluxScheme::roe);
 }
 
-// On quadrilaterals and on randomly distorted triangles the viscous fluxes of the boundary faces
-// are first-order accurate (the tangential gradient is the cell's, the normal one a one-sided
-// difference over half a cell; the truncation error there falls as h while it falls as h^2 inside,
-// docs/fv.md), and density and pressure converge at 1.55-1.8 on these meshes (measured 2026-12-13:
-// quadrilaterals rho 1.66, 1.55, 1.65 up to n = 128; velocity 2.15, 1.99, 1.90). The inviscid terms
-// alone converge at 2.0-2.2 on the same quadrilaterals. The thresholds hold what is measured.
-TEST(FvNavierStokesMms, QuadrilateralsVelocitySecondOrder) {
-  mms_order_study("quadrilaterals", mesh::CellType::quadrilateral, 0.0, FluxScheme::hllc, {1.5, 1.8, 1.7});
+// The viscous boundary fluxes take a second-order face gradient (BoundaryFaceGradients, docs/fv.md);
+// with the former one-sided difference over half a cell, density converged at only 1.55-1.66 here.
+TEST(FvNavierStokesMms, SecondOrderOnQuadrilaterals) {
+  mms_order_study("quadrilaterals", mesh::CellType::quadrilateral, 0.0, FluxScheme::hllc);
 }
 
-TEST(FvNavierStokesMms, DistortedTriangles) {
-  mms_order_study("distorted triangles", mesh::CellType::triangle, 0.25, FluxScheme::roe, {1.65, 1.9, 1.65});
+// Interior nodes moved randomly by up to 25 % of h. Pressure reaches 1.74 (n = 64) and 1.78 (n = 128)
+// only: the interior face gradients (mean of the cell gradients, corrected along the line of the centres)
+// are first order on such meshes; with the exact face gradient on every face it is 1.93 (docs/validation.md).
+TEST(FvNavierStokesMms, SecondOrderOnDistortedTriangles) {
+  mms_order_study("distorted triangles", mesh::CellType::triangle, 0.25, FluxScheme::roe);
 }

@@ -7,8 +7,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "core/error.hpp"
+#include "fluid/fv/gradients.hpp"
 #include "fluid/fv/solver.hpp"
 #include "mesh/gmsh_io.hpp"
 
@@ -86,6 +88,75 @@ TEST(FvBoundaryTable, WallVelocityIsPerFace) {
     EXPECT_DOUBLE_EQ(table.ghost(f, inside, 0.0, 0.0)[1], 2.0 * k - inside[1]);
   }
   EXPECT_THROW(table.set_wall_velocity("ymin", std::vector<Vector3>(1)), core::LogicError);
+}
+
+namespace {
+
+/// The boundary table of a box with the verification condition on every patch.
+BoundaryTable dirichlet_table(const mesh::Mesh& m, Settings& s) {
+  for (const mesh::Patch& patch : m.patches()) s.boundaries.push_back({patch.name, BoundaryType::dirichlet});
+  return BoundaryTable(m, s, Primitive::Ones());
+}
+
+mesh::Mesh box_of(int dim, mesh::CellType type, int n, double jitter) {
+  mesh::BoxSpec spec;
+  spec.dim = dim;
+  spec.type = type;
+  spec.cells = {n, n, dim == 3 ? n : 1};
+  mesh::MeshData data = mesh::generate_box(spec);
+  if (jitter > 0.0) mesh::jitter_interior_nodes(data, jitter / n, 3u);
+  return mesh::Mesh(data);
+}
+
+}  // namespace
+
+TEST(FvBoundaryFaceGradients, LinearFieldsAreExactOnDistortedMeshes) {
+  for (const auto& [dim, type] : {std::pair{2, mesh::CellType::triangle}, std::pair{2, mesh::CellType::quadrilateral},
+                                  std::pair{3, mesh::CellType::tetrahedron}, std::pair{3, mesh::CellType::prism},
+                                  std::pair{3, mesh::CellType::hexahedron}}) {
+    const mesh::Mesh m = box_of(dim, type, dim == 2 ? 8 : 4, 0.3);
+    Settings s;
+    const BoundaryTable table = dirichlet_table(m, s);
+    const BoundaryFaceGradients gradients(m, table);
+    const Vector3 slope = dim == 2 ? Vector3(0.3, -1.2, 0.0) : Vector3(0.3, -1.2, 0.7);
+    auto q = [&](const Vector3& x) { return Eigen::Matrix<double, 1, 1>(2.0 + slope.dot(x)); };
+    for (mesh::Index f = m.n_interior_faces(); f < m.n_faces(); ++f) {
+      ASSERT_TRUE(gradients.fitted(f)) << mesh::to_string(type) << " face " << f;
+      const Vector3 g =
+          gradients.gradient<1>(f, q(m.face_centre(f)), [&](mesh::Index c) { return q(m.cell_centre(c)); })
+              .row(0)
+              .transpose();
+      EXPECT_LT((g - slope).norm(), 1e-10) << mesh::to_string(type) << " face " << f;
+    }
+  }
+}
+
+// The fit takes the cell values for cell averages: on squares and cubes of side h the average of x^2 is
+// x_c^2 + h^2 / 12, and with those values the gradient of a quadratic is exact on the face.
+TEST(FvBoundaryFaceGradients, QuadraticsAreExactFromCellAverages) {
+  for (const auto& [dim, type] :
+       {std::pair{2, mesh::CellType::quadrilateral}, std::pair{3, mesh::CellType::hexahedron}}) {
+    const int n = dim == 2 ? 8 : 4;
+    const mesh::Mesh m = box_of(dim, type, n, 0.0);
+    Settings s;
+    const BoundaryTable table = dirichlet_table(m, s);
+    const BoundaryFaceGradients gradients(m, table);
+    auto q = [](const Vector3& x) { return x.x() * x.x() + 3.0 * x.x() * x.y() - 2.0 * x.y() * x.y() + x.y() * x.z(); };
+    auto exact_gradient = [](const Vector3& x) {
+      return Vector3(2.0 * x.x() + 3.0 * x.y(), 3.0 * x.x() - 4.0 * x.y() + x.z(), x.y());
+    };
+    const double h2 = 1.0 / (n * n);
+    auto average = [&](mesh::Index c) {
+      return Eigen::Matrix<double, 1, 1>(q(m.cell_centre(c)) + (1.0 - 2.0) * h2 / 12.0);
+    };
+    for (mesh::Index f = m.n_interior_faces(); f < m.n_faces(); ++f) {
+      const Vector3& xf = m.face_centre(f);
+      const Vector3 g = gradients.gradient<1>(f, Eigen::Matrix<double, 1, 1>(q(xf)), average).row(0).transpose();
+      Vector3 expected = exact_gradient(xf);
+      if (dim == 2) expected.z() = 0.0;
+      EXPECT_LT((g - expected).norm(), 1e-10) << mesh::to_string(type) << " face " << f;
+    }
+  }
 }
 
 TEST(FvPreconditioning, ReducesToTheIdentityAtTheSoundSpeed) {

@@ -69,6 +69,7 @@ class InflowVelocityCondition final : public BoundaryCondition {
     }
     return inflow_velocity_state(inside, factor * velocity_, temperature_, gas_);
   }
+  bool prescribes_face_value() const override { return true; }
 
  private:
   Vector3 velocity_;
@@ -130,6 +131,7 @@ class NoSlipCondition final : public BoundaryCondition {
     return w;
   }
   bool mirrored() const override { return true; }
+  bool prescribes_face_value() const override { return true; }
   bool conducts_heat() const override { return t_wall_ > 0.0; }
 
  private:
@@ -147,6 +149,7 @@ class DirichletCondition final : public BoundaryCondition {
     BFSI_REQUIRE(static_cast<bool>(exact_), core::LogicError("dirichlet patch without set_dirichlet()"));
     return exact_(face.centre, face.time);
   }
+  bool prescribes_face_value() const override { return true; }
   void set(std::function<Primitive(const Vector3&, double)> exact) { exact_ = std::move(exact); }
 
  private:

@@ -41,6 +41,11 @@ class BoundaryCondition {
   /// True where the ghost sits at the mirror image of the cell centre (walls, symmetry planes), so that
   /// it carries no tangential offset in the least-squares fit; otherwise it sits on the face.
   virtual bool mirrored() const { return false; }
+  /// True where face_value is prescribed data on the face (no-slip walls, velocity inflow, verification),
+  /// so that the viscous face gradient can be fitted through it; elsewhere (far field, total-pressure
+  /// inflow, outflow) it is a state between inside and outside, and the gradient takes the one-sided
+  /// difference towards it.
+  virtual bool prescribes_face_value() const { return false; }
   /// False for faces without shear or heat flux (slip walls, symmetry planes).
   virtual bool viscous() const { return true; }
   /// False for adiabatic walls.

@@ -3,9 +3,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <span>
 
 namespace bfsi::fluid::fv {
 
@@ -48,6 +51,119 @@ LeastSquaresGradients::LeastSquaresGradients(const mesh::Mesh& mesh, const Bound
 
 bool LeastSquaresGradients::skips(Index c, Index f, const BoundaryTable& boundaries) const {
   return skip_slip_[static_cast<std::size_t>(c)] && boundaries.type(f) == BoundaryType::slip_wall;
+}
+
+namespace {
+
+/// The cells of the rings of face neighbours around cell c, until there are at least `count` (or 4 rings).
+std::vector<Index> ring_stencil(const mesh::Mesh& mesh, Index c, std::size_t count) {
+  std::vector<Index> cells{c};
+  std::size_t ring_begin = 0;
+  for (int ring = 0; ring < 4 && cells.size() < count; ++ring) {
+    const std::size_t ring_end = cells.size();
+    for (std::size_t i = ring_begin; i < ring_end; ++i) {
+      const auto faces = mesh.cell_faces(cells[i]);
+      const auto signs = mesh.cell_face_signs(cells[i]);
+      for (std::size_t k = 0; k < faces.size(); ++k) {
+        const Index other = signs[k] > 0 ? mesh.neighbour(faces[k]) : mesh.owner(faces[k]);
+        if (other >= 0 && std::find(cells.begin(), cells.end(), other) == cells.end()) cells.push_back(other);
+      }
+    }
+    ring_begin = ring_end;
+  }
+  return cells;
+}
+
+/// Cell average over cell c of the monomials of the quadratic fit in r = (x - origin) / scale: r, then
+/// r_i r_j (i <= j), halved on the diagonal. The second moment is exact for polygons and for polyhedra
+/// with planar faces: the cell is split into simplices (centre, face centre in 3D, one face edge), on
+/// which the mean of r is s / (d + 1), s the sum of the vertices, and the mean of r r^T is
+/// (sum v v^T + s s^T) / ((d + 1)(d + 2)).
+Eigen::VectorXd averaged_basis(const mesh::Mesh& mesh, Index c, const Vector3& origin, double scale) {
+  const int dim = mesh.dim();
+  Vector3 mean = Vector3::Zero();
+  Matrix3 second = Matrix3::Zero();
+  double volume = 0.0;
+  auto add_simplex = [&](std::span<const Vector3> v) {
+    const double size = dim == 2 ? std::abs((v[1] - v[0]).cross(v[2] - v[0]).z()) / 2.0
+                                 : std::abs((v[1] - v[0]).cross(v[2] - v[0]).dot(v[3] - v[0])) / 6.0;
+    Vector3 sum = Vector3::Zero();
+    Matrix3 outer = Matrix3::Zero();
+    for (const Vector3& x : v) {
+      sum += x;
+      outer += x * x.transpose();
+    }
+    mean += size * sum / (dim + 1);
+    second += size * (outer + sum * sum.transpose()) / ((dim + 1) * (dim + 2));
+    volume += size;
+  };
+  const Vector3 centre = (mesh.cell_centre(c) - origin) / scale;
+  for (Index f : mesh.cell_faces(c)) {
+    const auto nodes = mesh.face_nodes(f);
+    auto node = [&](std::size_t k) {
+      return Vector3((mesh.nodes()[static_cast<std::size_t>(nodes[k % nodes.size()])] - origin) / scale);
+    };
+    if (dim == 2) {
+      const std::array<Vector3, 3> v{centre, node(0), node(1)};
+      add_simplex(v);
+    } else {
+      const Vector3 face = (mesh.face_centre(f) - origin) / scale;
+      for (std::size_t k = 0; k < nodes.size(); ++k) {
+        const std::array<Vector3, 4> v{centre, face, node(k), node(k + 1)};
+        add_simplex(v);
+      }
+    }
+  }
+  // The linear part at the mesh's centroid (exact for linear fields even where faces are not planar).
+  mean /= volume;
+  second = second / volume - mean * mean.transpose() + centre * centre.transpose();
+  mean = centre;
+  Eigen::VectorXd phi(dim + dim * (dim + 1) / 2);
+  int k = 0;
+  for (int i = 0; i < dim; ++i) phi[k++] = mean[i];
+  for (int i = 0; i < dim; ++i) {
+    for (int j = i; j < dim; ++j) phi[k++] = (i == j ? 0.5 : 1.0) * second(i, j);
+  }
+  return phi;
+}
+
+}  // namespace
+
+BoundaryFaceGradients::BoundaryFaceGradients(const mesh::Mesh& mesh, const BoundaryTable& boundaries)
+    : n_interior_(mesh.n_interior_faces()) {
+  const int dim = mesh.dim();
+  const int n_unknowns = dim + dim * (dim + 1) / 2;
+  offset_.assign(static_cast<std::size_t>(mesh.n_boundary_faces()) + 1, 0);
+  for (Index f = n_interior_; f < mesh.n_faces(); ++f) {
+    offset_[slot(f) + 1] = offset_[slot(f)];
+    if (!boundaries.condition(f).prescribes_face_value()) continue;
+    const std::vector<Index> stencil = ring_stencil(mesh, mesh.owner(f), 2 * static_cast<std::size_t>(n_unknowns));
+    const auto m = static_cast<Eigen::Index>(stencil.size());
+    if (m < n_unknowns) continue;
+    // Weighted rows sqrt(w) phi(r / L) with L the stencil's radius, columns scaled to unit norm, so that
+    // the rank test of the pivoted QR does not depend on the cell size or the aspect ratio.
+    double radius = 0.0;
+    for (Index c : stencil) radius = std::max(radius, (mesh.cell_centre(c) - mesh.face_centre(f)).norm());
+    Eigen::MatrixXd a(m, n_unknowns);
+    Eigen::VectorXd weight(m);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      const Index c = stencil[static_cast<std::size_t>(j)];
+      weight[j] = radius / (mesh.cell_centre(c) - mesh.face_centre(f)).norm();
+      a.row(j) = weight[j] * averaged_basis(mesh, c, mesh.face_centre(f), radius).transpose();
+    }
+    const Eigen::VectorXd scale = a.colwise().norm().transpose();
+    a = a * scale.cwiseInverse().asDiagonal();
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+    if (qr.rank() < n_unknowns) continue;
+    const Eigen::MatrixXd pseudo_inverse = qr.solve(Eigen::MatrixXd::Identity(m, m));  // n_unknowns x m
+    for (Eigen::Index j = 0; j < m; ++j) {
+      Vector3 coefficient = Vector3::Zero();
+      for (int i = 0; i < dim; ++i) coefficient[i] = pseudo_inverse(i, j) / scale[i] * weight[j] / radius;
+      cells_.push_back(stencil[static_cast<std::size_t>(j)]);
+      coefficients_.push_back(coefficient);
+    }
+    offset_[slot(f) + 1] = cells_.size();
+  }
 }
 
 SlopeLimiters::SlopeLimiters(const mesh::Mesh& mesh, Limiter limiter, double venkatakrishnan_k, double reference_length,

@@ -53,6 +53,38 @@ class LeastSquaresGradients {
   std::vector<char> skip_slip_;
 };
 
+/// Second-order gradients on boundary faces whose condition prescribes the face value (walls, inflow,
+/// verification): a weighted least-squares quadratic q(x) = q_f + g.r + r^T H r / 2, r = x - x_f, through
+/// the face value, fitted to the cell values of the rings of face neighbours around the owner (weights
+/// 1/|r|^2, at least twice as many cells as unknowns). The gradient g at the face is then a fixed linear
+/// combination sum_j C_j (q_j - q_f) of the stencil cells. A one-sided difference from the cell centre is
+/// first order at the face, and it limits the observed order of the whole solution.
+class BoundaryFaceGradients {
+ public:
+  BoundaryFaceGradients(const mesh::Mesh& mesh, const BoundaryTable& boundaries);
+
+  /// False for faces without a fit (other conditions, or too few cells for a well-posed quadratic).
+  bool fitted(Index f) const { return offset_[slot(f) + 1] > offset_[slot(f)]; }
+
+  /// Gradients (rows) of the quantities q at fitted boundary face f from their face value and `cell(c)`.
+  template <int N, class CellValues>
+  Eigen::Matrix<double, N, 3> gradient(Index f, const Eigen::Matrix<double, N, 1>& q_face,
+                                       const CellValues& cell) const {
+    Eigen::Matrix<double, N, 3> g = Eigen::Matrix<double, N, 3>::Zero();
+    for (std::size_t i = offset_[slot(f)]; i < offset_[slot(f) + 1]; ++i)
+      g += (cell(cells_[i]) - q_face) * coefficients_[i].transpose();
+    return g;
+  }
+
+ private:
+  std::size_t slot(Index f) const { return static_cast<std::size_t>(f - n_interior_); }
+
+  Index n_interior_ = 0;
+  std::vector<std::size_t> offset_;  ///< stencil of boundary face slot b: [offset_[b], offset_[b + 1])
+  std::vector<Index> cells_;
+  std::vector<Vector3> coefficients_;
+};
+
 /// Per-variable slope limiters (Barth-Jespersen or Venkatakrishnan) of the MUSCL reconstruction.
 class SlopeLimiters {
  public:

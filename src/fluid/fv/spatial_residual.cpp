@@ -17,6 +17,17 @@ Primitive limiter_scale(const Primitive& freestream, const IdealGas& gas) {
   return s;
 }
 
+/// The face gradient g with its component along d replaced by the difference quotient of the values q0
+/// at the start and q1 at the end of d (the face-gradient correction).
+Eigen::Matrix<double, 4, 3> corrected_face_gradient(Eigen::Matrix<double, 4, 3> g, const Eigen::Vector4d& q0,
+                                                    const Eigen::Vector4d& q1, const Vector3& d, int dim) {
+  const double dist = d.norm();
+  const Vector3 e = d / dist;
+  for (int k = 0; k < 4; ++k) g.row(k) += ((q1[k] - q0[k]) / dist - g.row(k).dot(e)) * e.transpose();
+  if (dim == 2) g.col(2).setZero();
+  return g;
+}
+
 }  // namespace
 
 SpatialResidual::SpatialResidual(const mesh::Mesh& mesh, const Settings& settings, const BoundaryTable& boundaries,
@@ -27,6 +38,7 @@ SpatialResidual::SpatialResidual(const mesh::Mesh& mesh, const Settings& setting
       freestream_(freestream),
       threads_(threads),
       lsq_(mesh, boundaries, settings.slip_wall_gradient_without_ghost),
+      face_gradients_(mesh, boundaries),
       limiters_(mesh, settings.limiter, settings.venkatakrishnan_k, settings.reference_length,
                 limiter_scale(freestream, settings.gas)),
       grad_(mesh.n_cells(), kNumVars),
@@ -68,8 +80,12 @@ void SpatialResidual::evaluate(const FlowState& state, double t, int order, Resi
   const Index nf = mesh_.n_faces();
   const auto n_faces = static_cast<std::size_t>(nf);
 
-  // Velocity and temperature gradients of a cell (rows: u, v, w, T), T = p / (rho R).
-  auto cell_gradients = [&](Index c, const Primitive& wc) {
+  // Velocity and temperature (u, v, w, T) of a state and their gradients in a cell, T = p / (rho R).
+  auto viscous_variables = [&](const Primitive& wc) {
+    return Eigen::Vector4d(wc[1], wc[2], wc[3], temperature(wc, gas));
+  };
+  auto cell_gradients = [&](Index c) {
+    const Primitive wc = w.flow(c);
     Eigen::Matrix<double, 4, 3> g;
     for (int j = 0; j < 3; ++j) {
       for (int k = 0; k < 3; ++k) g(k, j) = grad_(k + 1, j, c);
@@ -96,33 +112,20 @@ void SpatialResidual::evaluate(const FlowState& state, double t, int order, Resi
     const BoundaryCondition* bc = boundary ? &boundaries_.condition(f) : nullptr;
     State fv = State::Zero();
     if (viscous && (bc == nullptr || bc->viscous())) {
-      // Face gradient: the mean of the cell gradients with its component along d replaced by the
-      // difference quotient (the face-gradient correction).
-      const Primitive wo = w.flow(o);
-      const Eigen::Matrix<double, 4, 3> go = cell_gradients(o, wo);
+      const Eigen::Vector4d qo = viscous_variables(w.flow(o));
+      Eigen::Vector4d qf;
       Eigen::Matrix<double, 4, 3> gf;
-      const Eigen::Vector4d qo(wo[1], wo[2], wo[3], temperature(wo, gas));
-      Eigen::Vector4d qn;
-      Vector3 d;
       if (!boundary) {
-        const Primitive wn = w.flow(nb);
-        gf = 0.5 * (go + cell_gradients(nb, wn));
-        qn << wn[1], wn[2], wn[3], temperature(wn, gas);
-        d = mesh_.cell_centre(nb) - mesh_.cell_centre(o);
+        const Eigen::Vector4d qn = viscous_variables(w.flow(nb));
+        qf = 0.5 * (qo + qn);
+        gf = corrected_face_gradient(0.5 * (cell_gradients(o) + cell_gradients(nb)), qo, qn,
+                                     mesh_.cell_centre(nb) - mesh_.cell_centre(o), mesh_.dim());
       } else {
-        gf = go;
-        const Primitive wb = boundaries_.face_value(f, wo, t, vg);
-        qn << wb[1], wb[2], wb[3], temperature(wb, gas);
-        d = xf - mesh_.cell_centre(o);
+        qf = viscous_variables(boundaries_.face_value(f, w.flow(o), t, vg));
+        gf = face_gradients_.fitted(f)
+                 ? face_gradients_.gradient(f, qf, [&](Index c) { return viscous_variables(w.flow(c)); })
+                 : corrected_face_gradient(cell_gradients(o), qo, qf, xf - mesh_.cell_centre(o), mesh_.dim());
       }
-      const double dist = d.norm();
-      const Vector3 e = d / dist;
-      for (int k = 0; k < 4; ++k) {
-        const double along = gf.row(k).dot(e);
-        gf.row(k) += ((qn[k] - qo[k]) / dist - along) * e.transpose();
-      }
-      if (mesh_.dim() == 2) gf.col(2).setZero();
-      const Eigen::Vector4d qf = boundary ? qn : Eigen::Vector4d(0.5 * (qo + qn));
       const double mu = viscosity(qf[3], gas);
       const double k_heat = (bc != nullptr && !bc->conducts_heat()) ? 0.0 : conductivity(mu, gas);
       fv = viscous_flux(Vector3(qf[0], qf[1], qf[2]), gf.topRows<3>(), gf.row(3).transpose(), mu, k_heat, area);

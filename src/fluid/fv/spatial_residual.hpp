@@ -45,6 +45,7 @@ class SpatialResidual {
   Primitive freestream_;
   int threads_ = 1;
   LeastSquaresGradients lsq_;
+  BoundaryFaceGradients face_gradients_;
   SlopeLimiters limiters_;
   GradientField grad_;
   PrimitiveValues phi_;
