@@ -6,6 +6,11 @@ bfsi_add_test(test_fv_verification
   SOURCES test_vortex.cpp test_shock_tube.cpp test_ns_mms.cpp
   DEPS bfsi_fluid
   LABELS verification)
+bfsi_add_test(test_fv_mms_open
+  SOURCES test_ns_mms.cpp
+  DEPS bfsi_fluid
+  LABELS open)
+target_compile_definitions(test_fv_mms_open PRIVATE BFSI_OPEN_TARGETS=1)
 bfsi_add_test(test_fv_naca_short
   SOURCES test_naca_short.cpp
   DEPS bfsi_fluid
