@@ -16,7 +16,7 @@ import sys
 from pathlib import Path
 
 RANGES = {"cd_max": (3.22, 3.24), "cl_max": (0.99, 1.01), "st": (0.295, 0.305), "dp": (2.46, 2.50)}
-RHO_U2_BFSI = 1.22498 * 22.686 ** 2  # the case's free-stream density and U_mean
+RHO_U2_BFSI = 1.22498 * 6.8058 ** 2  # the case's free-stream density and U_mean
 
 
 def time_v(path):

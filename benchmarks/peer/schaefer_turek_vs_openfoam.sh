@@ -10,8 +10,8 @@
 # mesh.channel_cylinder, default those of cases/fv/schaefer_turek_2d2.toml), OMP_NUM_THREADS (bfsi's
 # threads, default 1: OpenFOAM runs serial), SKIP_OPENFOAM=1 (bfsi only).
 #
-# bfsi runs cases/fv/schaefer_turek_2d2.toml compressibly at a peak Mach number of 0.1 (U_mean
-# 22.686 m/s, D / U_mean = 4.408e-3 s); OpenFOAM runs the incompressible case at U_mean 1 m/s
+# bfsi runs cases/fv/schaefer_turek_2d2.toml compressibly at a peak Mach number of 0.03 (U_mean
+# 6.8058 m/s, D / U_mean = 0.014693 s); OpenFOAM runs the incompressible case at U_mean 1 m/s
 # (D / U_mean = 0.1 s) with the tuned recipe's schemes and time step (schaefer_turek_openfoam/). Both
 # solve on bfsi's triangles (one prism layer for OpenFOAM) and report c_D,max, c_L,max, St and dp over
 # the last third of the run.
@@ -37,7 +37,7 @@ echo "work folder $work; $units D/U_mean simulated; load average: $(cut -d' ' -f
 # bfsi's time step and steps for the same simulated time; the analysis over the last third.
 dt=$(sed -n 's/^time_step *= *\([0-9.eE+-]*\).*/\1/p' "$case_file")
 read -r steps t_bfsi start_bfsi < <(python3 -c "
-t = $units * 0.1 / 22.686
+t = $units * 0.1 / 6.8058
 print(round(t / $dt), t, 2.0 * t / 3.0)")
 t_foam=$(python3 -c "print($units * 0.1)")
 

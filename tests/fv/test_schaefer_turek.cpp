@@ -47,8 +47,8 @@ Figures run(double size, double cylinder_size, const fs::path& dir) {
   f.seconds = s["wall_time_s"];
   f.converged = s["converged"];
   const auto& probes = s["probes"];
-  // U_mean = 11.343 m/s, rho = 1.22498 kg/m^3 (the case's free stream).
-  const double rho_u2 = 1.22498 * 11.34297 * 11.34297;
+  // U_mean = 2.26859 m/s, rho = 1.22498 kg/m^3 (the case's free stream).
+  const double rho_u2 = 1.22498 * 2.26859 * 2.26859;
   f.dp = (probes[0]["p"].get<double>() - probes[1]["p"].get<double>()) / rho_u2;
   for (std::size_t k = 3; k < probes.size(); ++k) {
     const double u0 = probes[k - 1]["u"][0], u1 = probes[k]["u"][0];
@@ -112,7 +112,7 @@ PeriodicFigures run_2d2(double size, double cylinder_size, const fs::path& dir) 
   f.cl_max = p["cl_max"];
   f.st = p["strouhal"];
   const auto& pressures = p["half_period_after_cl_max"]["probe_pressures"];
-  const double rho_u2 = 1.22498 * 22.686 * 22.686;  // the case's free-stream density and U_mean
+  const double rho_u2 = 1.22498 * 6.8058 * 6.8058;  // the case's free-stream density and U_mean
   f.dp = (pressures[0].get<double>() - pressures[1].get<double>()) / rho_u2;
   return f;
 }
