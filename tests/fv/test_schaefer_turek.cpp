@@ -1,6 +1,6 @@
 // Validation: Schaefer and Turek (1996) benchmarks 2D-1 (Re 20, steady; cases/fv/schaefer_turek_2d1.toml)
 // and 2D-2 (Re 100, periodic; cases/fv/schaefer_turek_2d2.toml). 2D-1:
-// on a family of three meshes, against the published ranges (benchmarks.md 3.2): c_D 5.57-5.59,
+// on a family of four meshes, against the published ranges (benchmarks.md 3.2): c_D 5.57-5.59,
 // c_L 0.0104-0.0110, L_a 0.0842-0.0852 m, dp 0.1172-0.1176 Pa for rho 1 and U_mean 0.2, i.e.
 // dp / (rho U_mean^2) 2.930-2.940. The finest mesh must be inside every range.
 #include <gtest/gtest.h>
@@ -67,7 +67,8 @@ TEST(FvSchaeferTurek, Benchmark2D1InsideThePublishedRanges) {
   const fs::path dir = fs::temp_directory_path() / ("bfsi_st2d1_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   std::vector<Figures> levels;
-  for (const auto& [size, cyl] : {std::pair{0.02, 0.004}, std::pair{0.014, 0.0028}, std::pair{0.01, 0.002}}) {
+  for (const auto& [size, cyl] :
+       {std::pair{0.02, 0.004}, std::pair{0.014, 0.0028}, std::pair{0.01, 0.002}, std::pair{0.007, 0.0014}}) {
     levels.push_back(run(size, cyl, dir));
     const Figures& f = levels.back();
     std::printf("cells %6d  c_D %.4f  c_L %.5f  dp/(rho U^2) %.4f  L_a %.5f m  %.0f s%s\n", f.cells, f.cd, f.cl, f.dp,
