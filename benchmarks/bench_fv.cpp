@@ -1,11 +1,14 @@
 // Finite-volume solver throughput: cell updates per second per core for one residual evaluation and
 // for one implicit pseudo-time iteration (GMRES + block ILU(0) on the first-order Jacobian, and
-// LU-SGS), in 2D (triangles) and 3D (tetrahedra), and the time to converge the coarse NACA 0012.
+// LU-SGS), in 2D (triangles) and 3D (tetrahedra), the block ILU(0) and GMRES alone, and the time to
+// converge the coarse NACA 0012.
 //   build-fv/benchmarks/bench_fv --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 
+#include "fluid/fv/block_system.hpp"
+#include "fluid/fv/pseudo_time_solver.hpp"
 #include "fluid/fv/solver.hpp"
 #include "mesh/gmsh_io.hpp"
 
@@ -77,14 +80,78 @@ void BM_ImplicitIteration(benchmark::State& state) {
   const int dim = static_cast<int>(state.range(0));
   const LinearSolver solvers[] = {LinearSolver::gmres, LinearSolver::lusgs, LinearSolver::newton_krylov};
   const LinearSolver linear = solvers[state.range(1)];
+  const int threads = static_cast<int>(state.range(2));
   const mesh::Mesh& m = box_mesh(dim);
-  Solver solver(m, box_settings(dim, linear, 1));
+  Solver solver(m, box_settings(dim, linear, threads));
   perturb(solver);
   for (auto _ : state) {
     const auto r = solver.solve_steady();
     benchmark::DoNotOptimize(r.iterations);
   }
-  report(state, m, 1);
+  report(state, m, threads);
+}
+
+/// A first-order upwind operator of a 5-variable convection-diffusion system on the mesh, shaped like
+/// the pseudo-time Jacobian: D V/dtau + sum over faces of upwind and dissipation blocks, the variables
+/// coupled through a fixed 5x5 matrix.
+BlockSystem upwind_system(const mesh::Mesh& m) {
+  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(m.n_cells()));
+  for (Index f = 0; f < m.n_interior_faces(); ++f) {
+    neighbours[static_cast<std::size_t>(m.owner(f))].push_back(m.neighbour(f));
+    neighbours[static_cast<std::size_t>(m.neighbour(f))].push_back(m.owner(f));
+  }
+  BlockSystem a(neighbours);
+  Block coupling;
+  for (int k = 0; k < kNumVars; ++k)
+    for (int l = 0; l < kNumVars; ++l) coupling(k, l) = (k == l ? 1.0 : 0.2 * std::cos(k + 2.0 * l));
+  const Vector3 velocity(1.0, 0.3, 0.1);
+  for (Index f = 0; f < m.n_faces(); ++f) {
+    const double flow = velocity.dot(m.face_area(f)), dissipation = 0.5 * m.face_area_magnitude(f);
+    const Block left = (std::max(flow, 0.0) + dissipation) * coupling;
+    const Index o = m.owner(f), nb = m.neighbour(f);
+    a.diagonal(o) += left;
+    if (nb < 0) continue;
+    const Block right = (std::min(flow, 0.0) - dissipation) * coupling;
+    a.block(o, nb) += right;
+    a.block(nb, o) -= left;
+    a.diagonal(nb) -= right;
+  }
+  for (Index c = 0; c < m.n_cells(); ++c) a.diagonal(c) += 10.0 * m.cell_volume(c) * Block::Identity();
+  return a;
+}
+
+// Arguments: dimension, threads (= block-Jacobi parts of the ILU(0)). One block ILU(0) factorisation
+// and one GMRES solve (restart 30) to a drop of 1e-6; counter `iterations`: its Krylov iterations.
+void BM_BlockIluGmres(benchmark::State& state) {
+  const mesh::Mesh& m = box_mesh(static_cast<int>(state.range(0)));
+  const int threads = static_cast<int>(state.range(1));
+  BlockSystem a = upwind_system(m);
+  a.set_parts(CellParts(m, threads).part);
+  Eigen::VectorXd b(kNumVars * m.n_cells()), x;
+  for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = std::sin(0.01 * static_cast<double>(i));
+  int iterations = 0;
+  for (auto _ : state) {
+    a.factorize();
+    iterations = a.gmres(b, x, 1e-6, 300, 30);
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["iterations"] = iterations;
+  report(state, m, threads);
+}
+
+// Arguments: dimension, threads. One application of the block ILU(0) preconditioner (two triangular solves).
+void BM_BlockIluApply(benchmark::State& state) {
+  const mesh::Mesh& m = box_mesh(static_cast<int>(state.range(0)));
+  const int threads = static_cast<int>(state.range(1));
+  BlockSystem a = upwind_system(m);
+  a.set_parts(CellParts(m, threads).part);
+  a.factorize();
+  Eigen::VectorXd b = Eigen::VectorXd::Ones(kNumVars * m.n_cells()), x;
+  for (auto _ : state) {
+    a.precondition(b, x);
+    benchmark::DoNotOptimize(x.data());
+  }
+  report(state, m, threads);
 }
 
 // Argument: 0 defect correction (GMRES on the first-order Jacobian), 1 Newton-Krylov.
@@ -130,14 +197,10 @@ void BM_NacaCoarseConverged(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Residual)->Args({2, 1})->Args({2, 2})->Args({3, 1})->Args({3, 2})->Unit(benchmark::kMillisecond);
-// Second argument: 0 GMRES + ILU(0) on the first-order Jacobian, 1 LU-SGS, 2 Jacobian-free Newton-Krylov.
-BENCHMARK(BM_ImplicitIteration)
-    ->Args({2, 0})
-    ->Args({2, 1})
-    ->Args({2, 2})
-    ->Args({3, 0})
-    ->Args({3, 1})
-    ->Args({3, 2})
-    ->Unit(benchmark::kMillisecond);
+// Second argument: 0 GMRES + ILU(0) on the first-order Jacobian, 1 LU-SGS, 2 Jacobian-free Newton-Krylov;
+// third: threads.
+BENCHMARK(BM_ImplicitIteration)->ArgsProduct({{2, 3}, {0, 1, 2}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BlockIluGmres)->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BlockIluApply)->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NacaCoarseConverged)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK_MAIN();

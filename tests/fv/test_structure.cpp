@@ -9,6 +9,8 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "fluid/fv/block_system.hpp"
+#include "fluid/fv/pseudo_time_solver.hpp"
 #include "fluid/fv/solver.hpp"
 #include "mesh/gmsh_io.hpp"
 
@@ -162,6 +164,70 @@ TEST(FvSolverSteps, ARepeatedStepFromASnapshotIsBitwiseTheSame) {
     EXPECT_EQ(solver.coefficients(solver.loads()).lift, cl_first);
     EXPECT_DOUBLE_EQ(solver.time(), 5 * dt);
   }
+}
+
+TEST(FvSolverSteps, TwoThreadsAreDeterministicAndCloseToOne) {
+  // The LU-SGS sweeps and the ILU(0) work on one part of the cells per thread (block Jacobi): with a
+  // given thread count the result is bitwise repeatable; it differs from one thread's only through
+  // the preconditioner, i.e. within the inner tolerance (tightened here to 1e-6).
+  const mesh::Mesh m = box(12);
+  for (LinearSolver ls : {LinearSolver::gmres, LinearSolver::lusgs, LinearSolver::newton_krylov}) {
+    std::vector<std::vector<double>> states;
+    for (int threads : {2, 2, 1}) {
+      Settings s = dual_time_settings(ls);
+      s.threads = threads;
+      s.inner_iterations = 60;
+      s.inner_tolerance = 1e-6;
+      Solver solver(m, s);
+      const Primitive inf = solver.freestream();
+      solver.set_state([&](const Vector3& x) { return bump(x, inf); });
+      for (int k = 0; k < 3; ++k) solver.step_dual_time(2e-4);
+      states.push_back(state_of(solver));
+    }
+    EXPECT_EQ(states[0], states[1]) << to_string(ls);
+    double largest = 0.0, difference = 0.0;
+    for (std::size_t i = 0; i < states[0].size(); ++i) {
+      largest = std::max(largest, std::abs(states[2][i]));
+      difference = std::max(difference, std::abs(states[0][i] - states[2][i]));
+    }
+    EXPECT_GT(difference, 0.0) << to_string(ls) << ": the two threads did not split the work";
+    EXPECT_LT(difference, 1e-5 * largest) << to_string(ls);
+  }
+}
+
+TEST(FvBlockSystem, PartsFactorizeTheirDiagonalBlocksAlone) {
+  // The ILU(0) of two parts is the ILU(0) of the matrix without the couplings between the parts.
+  const mesh::Mesh m = box(6);
+  const CellParts parts(m, 2);
+  std::vector<std::vector<int>> neighbours(static_cast<std::size_t>(m.n_cells()));
+  for (mesh::Index f = 0; f < m.n_interior_faces(); ++f) {
+    neighbours[static_cast<std::size_t>(m.owner(f))].push_back(m.neighbour(f));
+    neighbours[static_cast<std::size_t>(m.neighbour(f))].push_back(m.owner(f));
+  }
+  BlockSystem split(neighbours), dropped(neighbours);
+  int coupled = 0;
+  for (int i = 0; i < m.n_cells(); ++i) {
+    for (int j : neighbours[static_cast<std::size_t>(i)]) {
+      const Block b = Block::Constant(-0.1 - 0.01 * ((i + 3 * j) % 7)) + 0.02 * Block::Identity();
+      split.block(i, j) = b;
+      const bool same = parts.part[static_cast<std::size_t>(i)] == parts.part[static_cast<std::size_t>(j)];
+      dropped.block(i, j) = same ? b : Block::Zero();
+      coupled += same ? 0 : 1;
+    }
+    const Block d = 4.0 * Block::Identity() + Block::Constant(0.05 * (i % 5));
+    split.diagonal(i) = d;
+    dropped.diagonal(i) = d;
+  }
+  EXPECT_GT(coupled, 0);
+  EXPECT_LT(coupled, m.n_cells() / 2);  // coordinate bisection: a short interface
+  split.set_parts(parts.part);
+  split.factorize();
+  dropped.factorize();
+  Eigen::VectorXd b(kNumVars * m.n_cells()), x_split, x_dropped;
+  for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = std::cos(0.3 * static_cast<double>(i));
+  split.precondition(b, x_split);
+  dropped.precondition(b, x_dropped);
+  EXPECT_LT((x_split - x_dropped).norm(), 1e-12 * x_dropped.norm());
 }
 
 TEST(FvSolverSteps, CheckpointPlusRestartEqualsTheUninterruptedRun) {

@@ -1,8 +1,8 @@
 // Block-sparse systems: ILU(0) and GMRES (Saad, Iterative Methods for Sparse Linear Systems, 6.5 and 10.3).
 #include "fluid/fv/block_system.hpp"
 
-#include <Eigen/LU>
 #include <fmt/format.h>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -25,9 +25,12 @@ BlockSystem::BlockSystem(const std::vector<std::vector<int>>& neighbours) {
     row_start_.push_back(static_cast<int>(column_.size()));
   }
   blocks_.assign(column_.size(), Block::Zero());
+  set_parts(std::vector<int>(neighbours.size(), 0));
 }
 
-void BlockSystem::set_zero() { std::fill(blocks_.begin(), blocks_.end(), Block::Zero()); }
+void BlockSystem::set_zero() {
+  std::fill(blocks_.begin(), blocks_.end(), Block::Zero());
+}
 
 Block& BlockSystem::block(int i, int j) {
   const auto first = column_.begin() + row_start_[static_cast<std::size_t>(i)];
@@ -37,14 +40,22 @@ Block& BlockSystem::block(int i, int j) {
   return blocks_[static_cast<std::size_t>(it - column_.begin())];
 }
 
+void BlockSystem::set_parts(std::vector<int> part_of_row) {
+  BFSI_REQUIRE(static_cast<int>(part_of_row.size()) == n_rows(), core::LogicError("set_parts: one part per row"));
+  part_ = std::move(part_of_row);
+  part_rows_.assign(part_.empty() ? 1 : static_cast<std::size_t>(*std::max_element(part_.begin(), part_.end()) + 1),
+                    {});
+  for (int i = 0; i < n_rows(); ++i) part_rows_[static_cast<std::size_t>(part_[i])].push_back(i);
+}
+
 void BlockSystem::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   const int n = n_rows();
   y.resize(x.size());
+#pragma omp parallel for num_threads(n_parts()) schedule(static)
   for (int i = 0; i < n; ++i) {
     Eigen::Matrix<double, kNumVars, 1> sum = Eigen::Matrix<double, kNumVars, 1>::Zero();
-    for (int k = row_start_[static_cast<std::size_t>(i)]; k < row_start_[static_cast<std::size_t>(i) + 1]; ++k) {
-      sum.noalias() += blocks_[static_cast<std::size_t>(k)] *
-                       x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+    for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+      sum.noalias() += blocks_[k] * x.segment<kNumVars>(kNumVars * column_[k]);
     }
     y.segment<kNumVars>(kNumVars * i) = sum;
   }
@@ -52,46 +63,58 @@ void BlockSystem::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
 
 void BlockSystem::factorize() {
   lu_ = blocks_;
-  const int n = n_rows();
-  inverse_diag_.assign(static_cast<std::size_t>(n), Block::Identity());
-  for (int i = 0; i < n; ++i) {
-    const int first = row_start_[static_cast<std::size_t>(i)], last = row_start_[static_cast<std::size_t>(i) + 1];
-    for (int kk = first; kk < last; ++kk) {
-      const int k = column_[static_cast<std::size_t>(kk)];
+  const int parts = n_parts();
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+  for (int p = 0; p < parts; ++p) factorize_part(p);
+}
+
+void BlockSystem::factorize_part(int p) {
+  for (int i : part_rows_[p]) {
+    const int last = row_start_[i + 1];
+    for (int kk = row_start_[i]; kk < last; ++kk) {
+      const int k = column_[kk];
       if (k >= i) break;
+      if (part_[k] != p) continue;  // another part's column: dropped
       // L_ik = A_ik U_kk^-1; then A_ij -= L_ik U_kj for the j > k of row i that row k also has.
-      lu_[static_cast<std::size_t>(kk)] = lu_[static_cast<std::size_t>(kk)] * inverse_diag_[static_cast<std::size_t>(k)];
-      const Block lik = lu_[static_cast<std::size_t>(kk)];
-      int kj = diag_[static_cast<std::size_t>(k)] + 1;
-      const int kend = row_start_[static_cast<std::size_t>(k) + 1];
+      lu_[kk] = lu_[kk] * lu_[diag_[k]];
+      const Block& lik = lu_[kk];
+      int kj = diag_[k] + 1;
+      const int kend = row_start_[k + 1];
       for (int jj = kk + 1; jj < last && kj < kend; ++jj) {
-        const int j = column_[static_cast<std::size_t>(jj)];
-        while (kj < kend && column_[static_cast<std::size_t>(kj)] < j) ++kj;
-        if (kj < kend && column_[static_cast<std::size_t>(kj)] == j) {
-          lu_[static_cast<std::size_t>(jj)].noalias() -= lik * lu_[static_cast<std::size_t>(kj)];
-        }
+        const int j = column_[jj];
+        while (kj < kend && column_[kj] < j) ++kj;
+        if (kj < kend && column_[kj] == j && part_[j] == p) lu_[jj].noalias() -= lik * lu_[kj];
       }
     }
-    inverse_diag_[static_cast<std::size_t>(i)] = lu_[static_cast<std::size_t>(diag_[static_cast<std::size_t>(i)])].inverse();
+    lu_[diag_[i]] = lu_[diag_[i]].inverse().eval();
   }
 }
 
 void BlockSystem::precondition(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
-  const int n = n_rows();
   x = b;
-  for (int i = 0; i < n; ++i) {
+  const int parts = n_parts();
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+  for (int p = 0; p < parts; ++p) solve_part(p, x);
+}
+
+void BlockSystem::solve_part(int p, Eigen::VectorXd& x) const {
+  const std::vector<int>& rows = part_rows_[p];
+  for (int i : rows) {  // L y = b, L unit lower triangular
     Eigen::Matrix<double, kNumVars, 1> sum = x.segment<kNumVars>(kNumVars * i);
-    for (int k = row_start_[static_cast<std::size_t>(i)]; k < diag_[static_cast<std::size_t>(i)]; ++k) {
-      sum.noalias() -= lu_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+    for (int k = row_start_[i]; k < diag_[i]; ++k) {
+      const int j = column_[k];
+      if (part_[j] == p) sum.noalias() -= lu_[k] * x.segment<kNumVars>(kNumVars * j);
     }
     x.segment<kNumVars>(kNumVars * i) = sum;
   }
-  for (int i = n - 1; i >= 0; --i) {
+  for (auto it = rows.rbegin(); it != rows.rend(); ++it) {  // U x = y
+    const int i = *it;
     Eigen::Matrix<double, kNumVars, 1> sum = x.segment<kNumVars>(kNumVars * i);
-    for (int k = diag_[static_cast<std::size_t>(i)] + 1; k < row_start_[static_cast<std::size_t>(i) + 1]; ++k) {
-      sum.noalias() -= lu_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+    for (int k = diag_[i] + 1; k < row_start_[i + 1]; ++k) {
+      const int j = column_[k];
+      if (part_[j] == p) sum.noalias() -= lu_[k] * x.segment<kNumVars>(kNumVars * j);
     }
-    x.segment<kNumVars>(kNumVars * i) = inverse_diag_[static_cast<std::size_t>(i)] * sum;
+    x.segment<kNumVars>(kNumVars * i) = lu_[diag_[i]] * sum;
   }
 }
 

@@ -15,7 +15,7 @@ using Block = Eigen::Matrix<double, kNumVars, kNumVars>;
 
 /// Block-sparse matrix whose pattern is a cell and its face neighbours (block CSR, columns sorted).
 class BlockSystem {
-public:
+ public:
   BlockSystem() = default;
   /// `neighbours[i]` lists the cells coupled to cell i (without i itself).
   explicit BlockSystem(const std::vector<std::vector<int>>& neighbours);
@@ -26,9 +26,17 @@ public:
   Block& block(int i, int j);
   Block& diagonal(int i) { return blocks_[static_cast<std::size_t>(diag_[static_cast<std::size_t>(i)])]; }
 
+  /// Splits the rows into parts, `part_of_row[i]` in 0..n_parts-1, one part per OpenMP thread:
+  /// factorize() and precondition() then work on the diagonal block of each part alone, its rows in
+  /// increasing order (block Jacobi over the parts; the couplings between parts are dropped in the
+  /// preconditioner only). The result depends on the parts but not on timing; one part (the default)
+  /// is the ILU(0) of the whole matrix.
+  void set_parts(std::vector<int> part_of_row);
+  int n_parts() const { return static_cast<int>(part_rows_.size()); }
+
   /// y = A x (vectors of n_rows * 5, cell-major).
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
-  /// Incomplete block LU factorisation with the pattern of A (ILU(0)), kept apart from A.
+  /// Incomplete block LU factorisation with the pattern of A (ILU(0)) of each part, kept apart from A.
   void factorize();
   /// Applies the ILU(0) preconditioner: x = (LU)^-1 b.
   void precondition(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
@@ -43,10 +51,15 @@ public:
   int gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int max_iterations,
             int restart) const;
 
-private:
+ private:
+  void factorize_part(int p);
+  void solve_part(int p, Eigen::VectorXd& x) const;
+
   std::vector<int> row_start_, column_, diag_;
-  std::vector<Block> blocks_, lu_;
-  std::vector<Block> inverse_diag_;
+  std::vector<int> part_;                    ///< part of each row
+  std::vector<std::vector<int>> part_rows_;  ///< rows of each part, increasing
+  std::vector<Block> blocks_;
+  std::vector<Block> lu_;  ///< L and U off the diagonal, U_ii^-1 on it
 };
 
 }  // namespace bfsi::fluid::fv

@@ -1,11 +1,53 @@
 // Pseudo-time solvers: LU-SGS, GMRES + ILU(0), Newton-Krylov.
 #include "fluid/fv/pseudo_time_solver.hpp"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <span>
 
 #include "core/error.hpp"
 
 namespace bfsi::fluid::fv {
+
+namespace {
+
+/// Recursive coordinate bisection: splits `cells` at the median of the cell centres along the
+/// longest side of their bounding box into parts first .. first + count - 1 of nearly equal size.
+void bisect(const mesh::Mesh& mesh, std::span<Index> cells, int first, int count, std::vector<int>& part) {
+  if (count == 1) {
+    for (const Index c : cells) part[static_cast<std::size_t>(c)] = first;
+    return;
+  }
+  Eigen::AlignedBox3d box;
+  for (const Index c : cells) box.extend(mesh.cell_centre(c));
+  Eigen::Index axis = 0;
+  box.sizes().maxCoeff(&axis);
+  const int left = count / 2;
+  const auto middle = cells.begin() + static_cast<std::ptrdiff_t>(cells.size() * static_cast<std::size_t>(left) /
+                                                                  static_cast<std::size_t>(count));
+  std::nth_element(cells.begin(), middle, cells.end(), [&](Index a, Index b) {
+    const double xa = mesh.cell_centre(a)[axis], xb = mesh.cell_centre(b)[axis];
+    return xa < xb || (xa == xb && a < b);
+  });
+  bisect(mesh, {cells.begin(), middle}, first, left, part);
+  bisect(mesh, {middle, cells.end()}, first + left, count - left, part);
+}
+
+}  // namespace
+
+CellParts::CellParts(const mesh::Mesh& mesh, int parts) {
+  const Index n = mesh.n_cells();
+  const int count = std::clamp(parts, 1, std::max<int>(1, static_cast<int>(n)));
+  part.assign(static_cast<std::size_t>(n), 0);
+  std::vector<Index> all(static_cast<std::size_t>(n));
+  std::iota(all.begin(), all.end(), Index{0});
+  if (count > 1) bisect(mesh, all, 0, count, part);
+  cells.assign(static_cast<std::size_t>(count), {});
+  for (Index c = 0; c < n; ++c) cells[static_cast<std::size_t>(part[static_cast<std::size_t>(c)])].push_back(c);
+}
 
 std::unique_ptr<PseudoTimeSolver> make_pseudo_time_solver(const mesh::Mesh& mesh, const Settings& settings,
                                                           const Primitive& freestream, int threads) {
@@ -14,7 +56,7 @@ std::unique_ptr<PseudoTimeSolver> make_pseudo_time_solver(const mesh::Mesh& mesh
       BFSI_REQUIRE(!settings.preconditioning.enabled,
                    core::InputError("fluid.fv.time.linear_solver: lusgs has no low-Mach preconditioning; use gmres "
                                     "or newton_krylov with fluid.fv.preconditioning.enabled = true"));
-      return std::make_unique<LuSgsSolver>(mesh, settings.gas);
+      return std::make_unique<LuSgsSolver>(mesh, settings.gas, threads);
     case LinearSolver::gmres:
       return std::make_unique<GmresSolver>(mesh, settings, freestream, threads);
     case LinearSolver::newton_krylov:
@@ -28,6 +70,7 @@ int LuSgsSolver::solve(const ImplicitStep& step, const std::vector<State>& rhs, 
   const FaceSpeeds speeds = step.residual.grid_speeds();
   const Index nc = mesh_.n_cells();
   std::vector<double> diag(static_cast<std::size_t>(nc));
+#pragma omp parallel for num_threads(threads_) schedule(static)
   for (Index c = 0; c < nc; ++c) {
     double sum = 0.0;
     for (Index f : mesh_.cell_faces(c)) sum += op.convective_radius(f) + 2.0 * op.viscous_radius(f);
@@ -45,27 +88,35 @@ int LuSgsSolver::solve(const ImplicitStep& step, const std::vector<State>& rhs, 
     return State(0.5 * (df - lambda * duj));
   };
   du.assign(static_cast<std::size_t>(nc), State::Zero());
-  for (Index c = 0; c < nc; ++c) {
-    State r = rhs[static_cast<std::size_t>(c)];
-    const auto faces = mesh_.cell_faces(c);
-    const auto signs = mesh_.cell_face_signs(c);
-    for (std::size_t k = 0; k < faces.size(); ++k) {
-      const Index f = faces[k];
-      const Index j = signs[k] > 0 ? mesh_.neighbour(f) : mesh_.owner(f);
-      if (j >= 0 && j < c) r -= off_diagonal(f, signs[k], j, du[static_cast<std::size_t>(j)]);
+  // Symmetric Gauss-Seidel on each thread's part of the cells alone (block Jacobi over the parts):
+  // neighbours in other parts are left out of the sweeps.
+#pragma omp parallel for num_threads(parts_.n_parts()) schedule(static, 1)
+  for (int p = 0; p < parts_.n_parts(); ++p) {
+    const std::vector<Index>& cells = parts_.cells[static_cast<std::size_t>(p)];
+    auto in_part = [&](Index j) { return j >= 0 && parts_.part[static_cast<std::size_t>(j)] == p; };
+    for (const Index c : cells) {
+      State r = rhs[static_cast<std::size_t>(c)];
+      const auto faces = mesh_.cell_faces(c);
+      const auto signs = mesh_.cell_face_signs(c);
+      for (std::size_t k = 0; k < faces.size(); ++k) {
+        const Index f = faces[k];
+        const Index j = signs[k] > 0 ? mesh_.neighbour(f) : mesh_.owner(f);
+        if (j < c && in_part(j)) r -= off_diagonal(f, signs[k], j, du[static_cast<std::size_t>(j)]);
+      }
+      du[static_cast<std::size_t>(c)] = r / diag[static_cast<std::size_t>(c)];
     }
-    du[static_cast<std::size_t>(c)] = r / diag[static_cast<std::size_t>(c)];
-  }
-  for (Index c = nc - 1; c >= 0; --c) {
-    State r = State::Zero();
-    const auto faces = mesh_.cell_faces(c);
-    const auto signs = mesh_.cell_face_signs(c);
-    for (std::size_t k = 0; k < faces.size(); ++k) {
-      const Index f = faces[k];
-      const Index j = signs[k] > 0 ? mesh_.neighbour(f) : mesh_.owner(f);
-      if (j > c) r += off_diagonal(f, signs[k], j, du[static_cast<std::size_t>(j)]);
+    for (auto it = cells.rbegin(); it != cells.rend(); ++it) {
+      const Index c = *it;
+      State r = State::Zero();
+      const auto faces = mesh_.cell_faces(c);
+      const auto signs = mesh_.cell_face_signs(c);
+      for (std::size_t k = 0; k < faces.size(); ++k) {
+        const Index f = faces[k];
+        const Index j = signs[k] > 0 ? mesh_.neighbour(f) : mesh_.owner(f);
+        if (j > c && in_part(j)) r += off_diagonal(f, signs[k], j, du[static_cast<std::size_t>(j)]);
+      }
+      du[static_cast<std::size_t>(c)] -= r / diag[static_cast<std::size_t>(c)];
     }
-    du[static_cast<std::size_t>(c)] -= r / diag[static_cast<std::size_t>(c)];
   }
   return 1;
 }
@@ -81,6 +132,7 @@ GmresSolver::GmresSolver(const mesh::Mesh& mesh, const Settings& settings, const
     neighbours[static_cast<std::size_t>(mesh.neighbour(f))].push_back(mesh.owner(f));
   }
   jacobian_ = BlockSystem(neighbours);
+  jacobian_.set_parts(CellParts(mesh, threads).part);
   left_.assign(static_cast<std::size_t>(mesh.n_faces()), Block::Zero());
   right_.assign(static_cast<std::size_t>(mesh.n_faces()), Block::Zero());
 }

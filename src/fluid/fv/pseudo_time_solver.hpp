@@ -22,6 +22,15 @@ struct ImplicitStep {
   const Residual& r0;         ///< R(U) of `state`
 };
 
+/// The cells split into `parts` sets of nearly equal size by recursive coordinate bisection, one per
+/// OpenMP thread of the LU-SGS sweeps and the block ILU(0). Depends on the mesh and `parts` only.
+struct CellParts {
+  CellParts(const mesh::Mesh& mesh, int parts);
+  int n_parts() const { return static_cast<int>(cells.size()); }
+  std::vector<int> part;                  ///< part of each cell
+  std::vector<std::vector<Index>> cells;  ///< cells of each part, increasing
+};
+
 class PseudoTimeSolver {
  public:
   virtual ~PseudoTimeSolver() = default;
@@ -35,15 +44,19 @@ std::unique_ptr<PseudoTimeSolver> make_pseudo_time_solver(const mesh::Mesh& mesh
 
 /// Matrix-free LU-SGS (Yoon and Jameson; Sharov and Nakahashi for unstructured meshes) on the first-order
 /// Rusanov-type Jacobian: D = V/dtau + V a/dt + 1/2 sum (lambda_c + 2 lambda_v), off-diagonal products
-/// 1/2 [F(U_j + dU_j) - F(U_j)] . S - 1/2 (lambda_c + 2 lambda_v) dU_j. One forward and one backward sweep.
+/// 1/2 [F(U_j + dU_j) - F(U_j)] . S - 1/2 (lambda_c + 2 lambda_v) dU_j. One forward and one backward sweep
+/// over each thread's CellParts alone (with one thread: over the whole mesh).
 class LuSgsSolver final : public PseudoTimeSolver {
  public:
-  LuSgsSolver(const mesh::Mesh& mesh, const IdealGas& gas) : mesh_(mesh), gas_(gas) {}
+  LuSgsSolver(const mesh::Mesh& mesh, const IdealGas& gas, int threads = 1)
+      : mesh_(mesh), gas_(gas), threads_(threads), parts_(mesh, threads) {}
   int solve(const ImplicitStep& step, const std::vector<State>& rhs, std::vector<State>& du) override;
 
  private:
   const mesh::Mesh& mesh_;
   IdealGas gas_;
+  int threads_ = 1;
+  CellParts parts_;
 };
 
 /// GMRES, right-preconditioned with block ILU(0), on D + the first-order flux Jacobian (finite
