@@ -3,6 +3,9 @@
 
 #include <fmt/format.h>
 #include <gmsh.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -20,20 +23,30 @@ namespace bfsi::mesh {
 
 namespace {
 
-/// Gmsh keeps one model per process: a session serialises its use and finalizes on exit.
+/// Gmsh keeps one model per process: a session serialises its use and finalizes on exit. Gmsh sets
+/// OpenMP's thread count to its General.NumThreads (1); the session puts the caller's back.
 class GmshSession {
-public:
+ public:
   GmshSession() : lock_(mutex()) {
+#ifdef _OPENMP
+    threads_ = omp_get_max_threads();
+#endif
     gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.Verbosity", 2);
     gmsh::model::add("bfsi");
   }
-  ~GmshSession() { gmsh::finalize(); }
+  ~GmshSession() {
+    gmsh::finalize();
+#ifdef _OPENMP
+    omp_set_num_threads(threads_);
+#endif
+  }
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
 
-private:
+ private:
+  int threads_ = 1;
   static std::mutex& mutex() {
     static std::mutex m;
     return m;
@@ -99,26 +112,47 @@ void set_field_number(int field, std::initializer_list<const char*> names, doubl
 
 bool cell_type_of(int gmsh_type, CellType& type) {
   switch (gmsh_type) {
-    case 2: type = CellType::triangle; return true;
-    case 3: type = CellType::quadrilateral; return true;
-    case 4: type = CellType::tetrahedron; return true;
-    case 5: type = CellType::hexahedron; return true;
-    case 6: type = CellType::prism; return true;
-    case 7: type = CellType::pyramid; return true;
-    default: return false;
+    case 2:
+      type = CellType::triangle;
+      return true;
+    case 3:
+      type = CellType::quadrilateral;
+      return true;
+    case 4:
+      type = CellType::tetrahedron;
+      return true;
+    case 5:
+      type = CellType::hexahedron;
+      return true;
+    case 6:
+      type = CellType::prism;
+      return true;
+    case 7:
+      type = CellType::pyramid;
+      return true;
+    default:
+      return false;
   }
 }
 
 int nodes_of_gmsh_type(int gmsh_type) {
   switch (gmsh_type) {
-    case 1: return 2;
-    case 2: return 3;
-    case 3: return 4;
-    case 4: return 4;
-    case 5: return 8;
-    case 6: return 6;
-    case 7: return 5;
-    default: return -1;
+    case 1:
+      return 2;
+    case 2:
+      return 3;
+    case 3:
+      return 4;
+    case 4:
+      return 4;
+    case 5:
+      return 8;
+    case 6:
+      return 6;
+    case 7:
+      return 5;
+    default:
+      return -1;
   }
 }
 
@@ -146,7 +180,8 @@ MeshData extract_model(const std::string& source) {
   MeshData data;
   data.dim = dim;
   auto node_index = [&](std::size_t tag) {
-    BFSI_REQUIRE(tag <= max_tag && tag > 0, core::InputError(fmt::format("{}: element refers to node {}", source, tag)));
+    BFSI_REQUIRE(tag <= max_tag && tag > 0,
+                 core::InputError(fmt::format("{}: element refers to node {}", source, tag)));
     Index& idx = index_of[tag];
     if (idx < 0) {
       // Node tags are not positions: find the coordinates of this tag.
@@ -163,8 +198,8 @@ MeshData extract_model(const std::string& source) {
     CellType type{};
     if (!cell_type_of(types[t], type)) {
       BFSI_REQUIRE(element_tags[t].empty(),
-                   core::InputError(fmt::format("{}: element type {} is not supported (linear elements only)", source,
-                                                types[t])));
+                   core::InputError(
+                       fmt::format("{}: element type {} is not supported (linear elements only)", source, types[t])));
       continue;
     }
     const auto nn = static_cast<std::size_t>(n_nodes(type));
@@ -196,8 +231,10 @@ MeshData extract_model(const std::string& source) {
           bool known = true;
           for (int k = 0; k < nn; ++k) {
             const std::size_t tag = bnodes[t][e * static_cast<std::size_t>(nn) + static_cast<std::size_t>(k)];
-            if (tag > max_tag || index_of[tag] < 0) known = false;
-            else local.push_back(index_of[tag]);
+            if (tag > max_tag || index_of[tag] < 0)
+              known = false;
+            else
+              local.push_back(index_of[tag]);
           }
           if (known) data.add_boundary_face(patch, local);
         }
@@ -269,7 +306,8 @@ MeshData generate_box(const BoxSpec& spec, const std::filesystem::path& write_to
     const int p2 = geo::addPoint(o.x() + l.x(), o.y(), o.z());
     const int p3 = geo::addPoint(o.x() + l.x(), o.y() + l.y(), o.z());
     const int p4 = geo::addPoint(o.x(), o.y() + l.y(), o.z());
-    const int l1 = geo::addLine(p1, p2), l2 = geo::addLine(p2, p3), l3 = geo::addLine(p3, p4), l4 = geo::addLine(p4, p1);
+    const int l1 = geo::addLine(p1, p2), l2 = geo::addLine(p2, p3), l3 = geo::addLine(p3, p4),
+              l4 = geo::addLine(p4, p1);
     const int loop = geo::addCurveLoop({l1, l2, l3, l4});
     const int surface = geo::addPlaneSurface({loop});
     geo::mesh::setTransfiniteCurve(l1, spec.cells[0] + 1);
@@ -442,8 +480,8 @@ void write_msh_extruded(const MeshData& data, double thickness, const std::files
 }
 
 double naca0012_half_thickness(double x) {
-  return 0.594689181 * (0.298222773 * std::sqrt(x) - 0.127125232 * x - 0.357907906 * x * x +
-                        0.291984971 * x * x * x - 0.105174606 * x * x * x * x);
+  return 0.594689181 * (0.298222773 * std::sqrt(x) - 0.127125232 * x - 0.357907906 * x * x + 0.291984971 * x * x * x -
+                        0.105174606 * x * x * x * x);
 }
 
 MeshData generate_naca0012(const AirfoilSpec& spec, const std::filesystem::path& write_to) {
@@ -457,15 +495,15 @@ MeshData generate_naca0012(const AirfoilSpec& spec, const std::filesystem::path&
     auto point = [&](double x, double y) {
       // Nose up by `angle` about mid-chord.
       const double dx = x - 0.5;
-      return geo::addPoint(0.5 + dx * std::cos(angle) + y * std::sin(angle), -dx * std::sin(angle) + y * std::cos(angle),
-                           0.0);
+      return geo::addPoint(0.5 + dx * std::cos(angle) + y * std::sin(angle),
+                           -dx * std::sin(angle) + y * std::cos(angle), 0.0);
     };
     // Three splines, so that the leading edge lies inside one of them and has no kink: the upper
     // surface from the trailing edge to x_j, the nose from x_j over the leading edge back to x_j,
     // and the lower surface from x_j to the trailing edge.
     const int n = spec.profile_points;
     auto station = [&](int i) { return 0.5 * (1.0 + std::cos(std::numbers::pi * i / n)); };  // i = 0: TE
-    const int joint = n / 2;  // x_j = 0.5
+    const int joint = n / 2;                                                                 // x_j = 0.5
     const int te = point(1.0, 0.0);
     const int le = point(0.0, 0.0);
     std::vector<int> upper{te}, nose, lower;
