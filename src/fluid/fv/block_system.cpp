@@ -119,27 +119,53 @@ void BlockSystem::solve_part(int p, Eigen::VectorXd& x) const {
 }
 
 int BlockSystem::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int max_iterations,
-                       int restart) const {
+                       int restart) {
   return gmres([this](const Eigen::VectorXd& in, Eigen::VectorXd& out) { multiply(in, out); }, b, x, tolerance,
                max_iterations, restart);
 }
 
+double BlockSystem::dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
+  const int parts = n_parts();
+  if (parts == 1) return a.dot(b);
+  std::vector<double> partial(static_cast<std::size_t>(parts));
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+  for (int p = 0; p < parts; ++p) {
+    const Eigen::Index first = a.size() * p / parts, size = a.size() * (p + 1) / parts - first;
+    partial[p] = a.segment(first, size).dot(b.segment(first, size));
+  }
+  double sum = 0.0;
+  for (double v : partial) sum += v;
+  return sum;
+}
+
+void BlockSystem::subtract(double alpha, const Eigen::VectorXd& v, Eigen::VectorXd& w) const {
+  const int parts = n_parts();
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+  for (int p = 0; p < parts; ++p) {
+    const Eigen::Index first = w.size() * p / parts, size = w.size() * (p + 1) / parts - first;
+    w.segment(first, size) -= alpha * v.segment(first, size);
+  }
+}
+
 int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
-                       int max_iterations, int restart) const {
+                       int max_iterations, int restart) {
   const Eigen::Index size = b.size();
   x = Eigen::VectorXd::Zero(size);
-  const double b_norm = b.norm();
+  const double b_norm = std::sqrt(dot(b, b));
   if (b_norm == 0.0) return 0;
   const int m = std::max(1, restart);
-  std::vector<Eigen::VectorXd> v(static_cast<std::size_t>(m) + 1), z(static_cast<std::size_t>(m));
+  // Right preconditioning with a fixed M: x = x0 + M^-1 V y (Saad, algorithm 9.5), so only the m + 1
+  // basis vectors are stored. The workspace is kept between calls.
+  std::vector<Eigen::VectorXd>& v = basis_;
+  v.resize(static_cast<std::size_t>(m) + 1);
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m + 1, m);
   Eigen::VectorXd cs(m), sn(m), g(m + 1);
-  Eigen::VectorXd r(size), w(size);
+  Eigen::VectorXd &r = residual_, &w = work_, &z = preconditioned_;
   int total = 0;
   while (total < max_iterations) {
     apply(x, r);
     r = b - r;
-    double beta = r.norm();
+    const double beta = std::sqrt(dot(r, r));
     if (beta <= tolerance * b_norm) break;
     v[0] = r / beta;
     g.setZero();
@@ -147,13 +173,13 @@ int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::V
     h.setZero();
     int j = 0;
     for (; j < m && total < max_iterations; ++j, ++total) {
-      precondition(v[static_cast<std::size_t>(j)], z[static_cast<std::size_t>(j)]);
-      apply(z[static_cast<std::size_t>(j)], w);
+      precondition(v[static_cast<std::size_t>(j)], z);
+      apply(z, w);
       for (int i = 0; i <= j; ++i) {  // modified Gram-Schmidt
-        h(i, j) = w.dot(v[static_cast<std::size_t>(i)]);
-        w -= h(i, j) * v[static_cast<std::size_t>(i)];
+        h(i, j) = dot(w, v[static_cast<std::size_t>(i)]);
+        subtract(h(i, j), v[static_cast<std::size_t>(i)], w);
       }
-      h(j + 1, j) = w.norm();
+      h(j + 1, j) = std::sqrt(dot(w, w));
       if (h(j + 1, j) > 0.0) v[static_cast<std::size_t>(j) + 1] = w / h(j + 1, j);
       for (int i = 0; i < j; ++i) {  // Givens rotations
         const double t = cs[i] * h(i, j) + sn[i] * h(i + 1, j);
@@ -173,14 +199,17 @@ int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::V
         break;
       }
     }
-    // x += Z y with H y = g (upper triangular).
+    // x += M^-1 V y with H y = g (upper triangular).
     Eigen::VectorXd y = Eigen::VectorXd::Zero(j);
     for (int i = j - 1; i >= 0; --i) {
       double s = g[i];
       for (int k = i + 1; k < j; ++k) s -= h(i, k) * y[k];
       y[i] = h(i, i) != 0.0 ? s / h(i, i) : 0.0;
     }
-    for (int i = 0; i < j; ++i) x += y[i] * z[static_cast<std::size_t>(i)];
+    w.setZero();
+    for (int i = 0; i < j; ++i) subtract(-y[i], v[static_cast<std::size_t>(i)], w);
+    precondition(w, z);
+    x += z;
     if (std::abs(g[j]) <= tolerance * b_norm) break;
   }
   return total;

@@ -42,24 +42,29 @@ class BlockSystem {
   void precondition(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
 
   /// Restarted, right-preconditioned GMRES from x = 0. Stops at |r| <= tolerance |b| or after
-  /// max_iterations; returns the iterations done. Call factorize() first.
-  int gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int max_iterations, int restart) const;
+  /// max_iterations; returns the iterations done. Call factorize() first. Its vector operations
+  /// run on n_parts() threads, the dot products summed in a fixed order.
+  int gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int max_iterations, int restart);
 
   /// y = A x of some other operator (a matrix-free Jacobian).
   using Operator = std::function<void(const Eigen::VectorXd& x, Eigen::VectorXd& y)>;
   /// The same GMRES on the operator `apply`, right-preconditioned with this matrix's ILU(0).
   int gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int max_iterations,
-            int restart) const;
+            int restart);
 
  private:
   void factorize_part(int p);
   void solve_part(int p, Eigen::VectorXd& x) const;
+  double dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
+  void subtract(double alpha, const Eigen::VectorXd& v, Eigen::VectorXd& w) const;  ///< w -= alpha v
 
   std::vector<int> row_start_, column_, diag_;
   std::vector<int> part_;                    ///< part of each row
   std::vector<std::vector<int>> part_rows_;  ///< rows of each part, increasing
   std::vector<Block> blocks_;
-  std::vector<Block> lu_;  ///< L and U off the diagonal, U_ii^-1 on it
+  std::vector<Block> lu_;                             ///< L and U off the diagonal, U_ii^-1 on it
+  std::vector<Eigen::VectorXd> basis_;                ///< GMRES workspace
+  Eigen::VectorXd residual_, work_, preconditioned_;  ///< GMRES workspace
 };
 
 }  // namespace bfsi::fluid::fv
