@@ -131,10 +131,14 @@ GmresSolver::GmresSolver(const mesh::Mesh& mesh, const Settings& settings, const
     neighbours[static_cast<std::size_t>(mesh.owner(f))].push_back(mesh.neighbour(f));
     neighbours[static_cast<std::size_t>(mesh.neighbour(f))].push_back(mesh.owner(f));
   }
+  for (auto& row : neighbours) {  // assemble() writes each off-diagonal block from one face
+    std::sort(row.begin(), row.end());
+    BFSI_REQUIRE(std::adjacent_find(row.begin(), row.end()) == row.end(),
+                 core::InputError("fluid.fv.time.linear_solver: two cells share more than one face; use lusgs"));
+  }
   jacobian_ = BlockSystem(neighbours);
   jacobian_.set_parts(CellParts(mesh, threads).part);
-  left_.assign(static_cast<std::size_t>(mesh.n_faces()), Block::Zero());
-  right_.assign(static_cast<std::size_t>(mesh.n_faces()), Block::Zero());
+  boundary_.assign(static_cast<std::size_t>(mesh.n_boundary_faces()), Block::Zero());
 }
 
 Eigen::VectorXd GmresSolver::pack(const std::vector<State>& v) {
@@ -151,7 +155,10 @@ void GmresSolver::unpack(const Eigen::VectorXd& x, std::vector<State>& v) {
 void GmresSolver::assemble(const ImplicitStep& step) {
   const IdealGas& gas = settings_.gas;
   const FaceSpeeds speeds = step.residual.grid_speeds();
-  const Index nf = mesh_.n_faces();
+  const Index nf = mesh_.n_faces(), ni = mesh_.n_interior_faces();
+  // Per face the blocks J_l = d(flux)/d(U owner), J_r = d(flux)/d(U neighbour) and the viscous
+  // radius lv: an interior face writes A(o, nb) = J_r - lv I and A(nb, o) = -J_l - lv I (no two faces
+  // join the same two cells), a boundary face keeps J_l + lv I for its cell's diagonal.
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (Index f = 0; f < nf; ++f) {
     const Index o = mesh_.owner(f), nb = mesh_.neighbour(f);
@@ -165,37 +172,41 @@ void GmresSolver::assemble(const ImplicitStep& step) {
       return State(convective_flux(settings_.flux, wl, wr, unit, vg, gas, settings_.flux_options) * mag);
     };
     const State base = flux_of(uo, un);
+    const Block lv = step.pseudo_time.viscous_radius(f) * Block::Identity();
+    Block left = Block::Zero(), right = Block::Zero();
     for (int k = 0; k < kNumVars; ++k) {
       const double eps = 1e-7 * (std::abs(uo[k]) + scale_[k]);
       State up = uo;
       up[k] += eps;
-      left_[static_cast<std::size_t>(f)].col(k) = (flux_of(up, un) - base) / eps;
+      left.col(k) = (flux_of(up, un) - base) / eps;
       if (nb >= 0) {
         const double epsr = 1e-7 * (std::abs(un[k]) + scale_[k]);
         State ur = un;
         ur[k] += epsr;
-        right_[static_cast<std::size_t>(f)].col(k) = (flux_of(uo, ur) - base) / epsr;
+        right.col(k) = (flux_of(uo, ur) - base) / epsr;
       }
     }
-  }
-  jacobian_.set_zero();
-  for (Index f = 0; f < nf; ++f) {
-    const int o = mesh_.owner(f), nb = mesh_.neighbour(f);
-    const Block& jl = left_[static_cast<std::size_t>(f)];
-    const double lv = step.pseudo_time.viscous_radius(f);
-    jacobian_.diagonal(o) += jl;
-    jacobian_.diagonal(o).diagonal().array() += lv;
     if (nb >= 0) {
-      const Block& jr = right_[static_cast<std::size_t>(f)];
-      jacobian_.block(o, nb) += jr;
-      jacobian_.block(o, nb).diagonal().array() -= lv;
-      jacobian_.block(nb, o) -= jl;
-      jacobian_.block(nb, o).diagonal().array() -= lv;
-      jacobian_.diagonal(nb) -= jr;
-      jacobian_.diagonal(nb).diagonal().array() += lv;
+      jacobian_.block(o, nb) = right - lv;
+      jacobian_.block(nb, o) = -left - lv;
+    } else {
+      boundary_[static_cast<std::size_t>(f - ni)] = left + lv;
     }
   }
-  for (Index c = 0; c < mesh_.n_cells(); ++c) jacobian_.diagonal(c) += step.pseudo_time.diagonal(c);
+  // A(c, c) = D_c + its boundary faces' blocks - sum_j A(j, c): a face's flux leaves one cell and
+  // enters the other, so its owner and neighbour blocks cancel in each column.
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (Index c = 0; c < mesh_.n_cells(); ++c) {
+    Block d = step.pseudo_time.diagonal(c);
+    for (const Index f : mesh_.cell_faces(c)) {
+      const Index o = mesh_.owner(f), nb = mesh_.neighbour(f);
+      if (nb < 0)
+        d += boundary_[static_cast<std::size_t>(f - ni)];
+      else
+        d -= jacobian_.block(o == c ? nb : o, c);
+    }
+    jacobian_.diagonal(c) = d;
+  }
   jacobian_.factorize();
 }
 

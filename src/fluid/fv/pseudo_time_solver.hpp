@@ -77,7 +77,7 @@ class GmresSolver : public PseudoTimeSolver {
   Primitive scale_;  ///< free-stream magnitudes of the conservative variables
   int threads_ = 1;
   BlockSystem jacobian_;
-  std::vector<Block> left_, right_;  ///< per face: d(flux)/d(U owner), d(flux)/d(U neighbour)
+  std::vector<Block> boundary_;  ///< per boundary face: d(flux)/d(U owner) + viscous radius
 };
 
 /// Jacobian-free Newton-Krylov: the same GMRES on D v + [R(U + eps v) - R(U)] / eps (the full
