@@ -62,31 +62,34 @@ void BlockSystem::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
 }
 
 void BlockSystem::factorize() {
-  lu_ = blocks_;
+  lu_.resize(blocks_.size());
   const int parts = n_parts();
 #pragma omp parallel for num_threads(parts) schedule(static, 1)
   for (int p = 0; p < parts; ++p) factorize_part(p);
 }
 
 void BlockSystem::factorize_part(int p) {
+  std::vector<Block> row;  // row i of the factors, in double until it is stored
   for (int i : part_rows_[p]) {
-    const int last = row_start_[i + 1];
-    for (int kk = row_start_[i]; kk < last; ++kk) {
+    const int first = row_start_[i], last = row_start_[i + 1];
+    row.assign(blocks_.begin() + first, blocks_.begin() + last);
+    for (int kk = first; kk < last; ++kk) {
       const int k = column_[kk];
       if (k >= i) break;
       if (part_[k] != p) continue;  // another part's column: dropped
       // L_ik = A_ik U_kk^-1; then A_ij -= L_ik U_kj for the j > k of row i that row k also has.
-      lu_[kk] = lu_[kk] * lu_[diag_[k]];
-      const Block& lik = lu_[kk];
+      const Block lik = row[kk - first] * lu_[diag_[k]].cast<double>();
+      row[kk - first] = lik;
       int kj = diag_[k] + 1;
       const int kend = row_start_[k + 1];
       for (int jj = kk + 1; jj < last && kj < kend; ++jj) {
         const int j = column_[jj];
         while (kj < kend && column_[kj] < j) ++kj;
-        if (kj < kend && column_[kj] == j && part_[j] == p) lu_[jj].noalias() -= lik * lu_[kj];
+        if (kj < kend && column_[kj] == j && part_[j] == p) row[jj - first].noalias() -= lik * lu_[kj].cast<double>();
       }
     }
-    lu_[diag_[i]] = lu_[diag_[i]].inverse().eval();
+    row[diag_[i] - first] = row[diag_[i] - first].inverse().eval();
+    for (int kk = first; kk < last; ++kk) lu_[kk] = row[kk - first].cast<float>();
   }
 }
 
@@ -103,7 +106,7 @@ void BlockSystem::solve_part(int p, Eigen::VectorXd& x) const {
     Eigen::Matrix<double, kNumVars, 1> sum = x.segment<kNumVars>(kNumVars * i);
     for (int k = row_start_[i]; k < diag_[i]; ++k) {
       const int j = column_[k];
-      if (part_[j] == p) sum.noalias() -= lu_[k] * x.segment<kNumVars>(kNumVars * j);
+      if (part_[j] == p) sum.noalias() -= lu_[k].cast<double>() * x.segment<kNumVars>(kNumVars * j);
     }
     x.segment<kNumVars>(kNumVars * i) = sum;
   }
@@ -112,9 +115,9 @@ void BlockSystem::solve_part(int p, Eigen::VectorXd& x) const {
     Eigen::Matrix<double, kNumVars, 1> sum = x.segment<kNumVars>(kNumVars * i);
     for (int k = diag_[i] + 1; k < row_start_[i + 1]; ++k) {
       const int j = column_[k];
-      if (part_[j] == p) sum.noalias() -= lu_[k] * x.segment<kNumVars>(kNumVars * j);
+      if (part_[j] == p) sum.noalias() -= lu_[k].cast<double>() * x.segment<kNumVars>(kNumVars * j);
     }
-    x.segment<kNumVars>(kNumVars * i) = lu_[diag_[i]] * sum;
+    x.segment<kNumVars>(kNumVars * i) = lu_[diag_[i]].cast<double>() * sum;
   }
 }
 

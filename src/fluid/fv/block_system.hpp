@@ -36,7 +36,8 @@ class BlockSystem {
 
   /// y = A x (vectors of n_rows * 5, cell-major).
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
-  /// Incomplete block LU factorisation with the pattern of A (ILU(0)) of each part, kept apart from A.
+  /// Incomplete block LU factorisation with the pattern of A (ILU(0)) of each part, kept apart from A
+  /// (in single precision).
   void factorize();
   /// Applies the ILU(0) preconditioner: x = (LU)^-1 b.
   void precondition(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
@@ -62,7 +63,9 @@ class BlockSystem {
   std::vector<int> part_;                    ///< part of each row
   std::vector<std::vector<int>> part_rows_;  ///< rows of each part, increasing
   std::vector<Block> blocks_;
-  std::vector<Block> lu_;                             ///< L and U off the diagonal, U_ii^-1 on it
+  /// L and U off the diagonal, U_ii^-1 on it; computed in double, stored in single precision (the
+  /// preconditioner needs a few digits only, and the triangular solves read half the bytes)
+  std::vector<Eigen::Matrix<float, kNumVars, kNumVars>> lu_;
   std::vector<Eigen::VectorXd> basis_;                ///< GMRES workspace
   Eigen::VectorXd residual_, work_, preconditioned_;  ///< GMRES workspace
 };

@@ -243,6 +243,8 @@ void Solver::write_vtu(const std::filesystem::path& file) const {
   const double q = 0.5 * inf[0] * std::max(speed * speed, 1e-300);
   CellField rho{"density", 1, {}}, vel{"velocity", 3, {}}, p{"pressure", 1, {}}, t{"temperature", 1, {}},
       mach{"mach", 1, {}}, cp{"pressure_coefficient", 1, {}}, vort{"vorticity", 3, {}};
+  for (CellField* field : {&rho, &vel, &p, &t, &mach, &cp, &vort})  // the fields add to the run's peak memory
+    field->values.reserve(static_cast<std::size_t>(field->n_components) * static_cast<std::size_t>(m.n_cells()));
   for (Index c = 0; c < m.n_cells(); ++c) {
     const Primitive w = primitive(c);
     rho.values.push_back(w[0]);
@@ -256,7 +258,9 @@ void Solver::write_vtu(const std::filesystem::path& file) const {
     vort.values.push_back(grad(1, 2, c) - grad(3, 0, c));
     vort.values.push_back(grad(2, 0, c) - grad(1, 1, c));
   }
-  fv::write_vtu(file, m, {rho, vel, p, t, mach, cp, vort});
+  fv::write_vtu(
+      file, m,
+      {std::move(rho), std::move(vel), std::move(p), std::move(t), std::move(mach), std::move(cp), std::move(vort)});
 }
 
 }  // namespace bfsi::fluid::fv
