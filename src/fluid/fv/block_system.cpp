@@ -127,34 +127,11 @@ int BlockSystem::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tole
                max_iterations, restart);
 }
 
-double BlockSystem::dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const {
-  const int parts = n_parts();
-  if (parts == 1) return a.dot(b);
-  std::vector<double> partial(static_cast<std::size_t>(parts));
-#pragma omp parallel for num_threads(parts) schedule(static, 1)
-  for (int p = 0; p < parts; ++p) {
-    const Eigen::Index first = a.size() * p / parts, size = a.size() * (p + 1) / parts - first;
-    partial[p] = a.segment(first, size).dot(b.segment(first, size));
-  }
-  double sum = 0.0;
-  for (double v : partial) sum += v;
-  return sum;
-}
-
-void BlockSystem::subtract(double alpha, const Eigen::VectorXd& v, Eigen::VectorXd& w) const {
-  const int parts = n_parts();
-#pragma omp parallel for num_threads(parts) schedule(static, 1)
-  for (int p = 0; p < parts; ++p) {
-    const Eigen::Index first = w.size() * p / parts, size = w.size() * (p + 1) / parts - first;
-    w.segment(first, size) -= alpha * v.segment(first, size);
-  }
-}
-
 int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                        int max_iterations, int restart) {
   const Eigen::Index size = b.size();
   x = Eigen::VectorXd::Zero(size);
-  const double b_norm = std::sqrt(dot(b, b));
+  const double b_norm = std::sqrt(b.dot(b));
   if (b_norm == 0.0) return 0;
   const int m = std::max(1, restart);
   // Right preconditioning with a fixed M: x = x0 + M^-1 V y (Saad, algorithm 9.5), so only the m + 1
@@ -168,7 +145,7 @@ int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::V
   while (total < max_iterations) {
     apply(x, r);
     r = b - r;
-    const double beta = std::sqrt(dot(r, r));
+    const double beta = std::sqrt(r.dot(r));
     if (beta <= tolerance * b_norm) break;
     v[0] = r / beta;
     g.setZero();
@@ -179,10 +156,10 @@ int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::V
       precondition(v[static_cast<std::size_t>(j)], z);
       apply(z, w);
       for (int i = 0; i <= j; ++i) {  // modified Gram-Schmidt
-        h(i, j) = dot(w, v[static_cast<std::size_t>(i)]);
-        subtract(h(i, j), v[static_cast<std::size_t>(i)], w);
+        h(i, j) = w.dot(v[static_cast<std::size_t>(i)]);
+        w -= h(i, j) * v[static_cast<std::size_t>(i)];
       }
-      h(j + 1, j) = std::sqrt(dot(w, w));
+      h(j + 1, j) = std::sqrt(w.dot(w));
       if (h(j + 1, j) > 0.0) v[static_cast<std::size_t>(j) + 1] = w / h(j + 1, j);
       for (int i = 0; i < j; ++i) {  // Givens rotations
         const double t = cs[i] * h(i, j) + sn[i] * h(i + 1, j);
@@ -210,7 +187,7 @@ int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::V
       y[i] = h(i, i) != 0.0 ? s / h(i, i) : 0.0;
     }
     w.setZero();
-    for (int i = 0; i < j; ++i) subtract(-y[i], v[static_cast<std::size_t>(i)], w);
+    for (int i = 0; i < j; ++i) w += y[i] * v[static_cast<std::size_t>(i)];
     precondition(w, z);
     x += z;
     if (std::abs(g[j]) <= tolerance * b_norm) break;

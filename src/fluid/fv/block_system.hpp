@@ -43,8 +43,9 @@ class BlockSystem {
   void precondition(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
 
   /// Restarted, right-preconditioned GMRES from x = 0. Stops at |r| <= tolerance |b| or after
-  /// max_iterations; returns the iterations done. Call factorize() first. Its vector operations
-  /// run on n_parts() threads, the dot products summed in a fixed order.
+  /// max_iterations; returns the iterations done. Call factorize() first. The preconditioner and
+  /// multiply() run on n_parts() threads, the vector operations on one (few parallel regions: on a
+  /// machine shared with other jobs every region's barrier waits for a descheduled thread).
   int gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int max_iterations, int restart);
 
   /// y = A x of some other operator (a matrix-free Jacobian).
@@ -56,8 +57,6 @@ class BlockSystem {
  private:
   void factorize_part(int p);
   void solve_part(int p, Eigen::VectorXd& x) const;
-  double dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;
-  void subtract(double alpha, const Eigen::VectorXd& v, Eigen::VectorXd& w) const;  ///< w -= alpha v
 
   std::vector<int> row_start_, column_, diag_;
   std::vector<int> part_;                    ///< part of each row
