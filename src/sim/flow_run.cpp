@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <memory>
 
@@ -157,10 +158,12 @@ int run_flow(const io::Case& config, const mesh::Mesh& m, const io::RunFolder& f
   const bool append = restart && std::filesystem::equivalent(options.restart, folder.root());
   io::CsvWriter history(folder.file("history.csv"),
                         {"iteration", "time", "res_rho", "res_mx", "res_my", "res_mz", "res_e", "cl", "cd", "cm", "cfx",
-                         "cfy", "cfz", "wall_s"},
+                         "cfy", "cfz", "wall_s", "cpu_s"},
                         append);
-  // wall_s: seconds since the start of the run (mesh included), for time-to-converge comparisons.
+  // wall_s: seconds since the start of the run (mesh included), for time-to-converge comparisons;
+  // cpu_s: processor seconds of the process (all threads), which a loaded machine disturbs less.
   auto wall_s = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto cpu_s = [] { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; };
   FieldSeries fields(folder.root() / "fields");
   const fv::Probes probes(m, probe_points(config));
   std::unique_ptr<io::CsvWriter> probe_history;
@@ -211,7 +214,7 @@ int run_flow(const io::Case& config, const mesh::Mesh& m, const io::RunFolder& f
         const auto c = solver.coefficients(solver.loads());
         history.row({static_cast<double>(it + iteration_offset), 0.0, norms.rms[0], norms.rms[1], norms.rms[2],
                      norms.rms[3], norms.rms[4], c.lift, c.drag, c.moment.z(), c.force.x(), c.force.y(), c.force.z(),
-                     wall_s()});
+                     wall_s(), cpu_s()});
         progress.update(static_cast<std::size_t>(it), fmt::format("res {:.2e} CL {:.5f}", norms.density(), c.lift));
         return !core::interrupt_requested();
       });
@@ -239,7 +242,8 @@ int run_flow(const io::Case& config, const mesh::Mesh& m, const io::RunFolder& f
         const auto norms = solver.residual_norms();
         const auto c = solver.coefficients(solver.loads());
         history.row({static_cast<double>(inner), solver.time(), norms.rms[0], norms.rms[1], norms.rms[2], norms.rms[3],
-                     norms.rms[4], c.lift, c.drag, c.moment.z(), c.force.x(), c.force.y(), c.force.z(), wall_s()});
+                     norms.rms[4], c.lift, c.drag, c.moment.z(), c.force.x(), c.force.y(), c.force.z(), wall_s(),
+                     cpu_s()});
         progress.update(static_cast<std::size_t>(step), fmt::format("t {:.4g} CL {:.5f}", solver.time(), c.lift));
         if (probe_history) {
           std::vector<double> row{static_cast<double>(step), solver.time()};
