@@ -4,9 +4,14 @@
 usage: naca0012_compare.py WORK_DIR
 
 Reads WORK/bfsi/{history.csv,summary.json}, WORK/time.bfsi, WORK/openfoam/{log.rhoSimpleFoam,
-log.checkMesh,postProcessing/forceCoeffs/0/coefficient.dat} and WORK/time.openfoam. For each code the
-time to C_L is the wall time of the first iteration from which C_L stays within +-0.1 % of that
-code's own final C_L. Python standard library only.
+log.checkMesh,postProcessing/forceCoeffs/0/coefficient.dat} and WORK/time.openfoam.
+
+Both codes are judged at the same convergence of their loads: the first iteration n at which C_L and
+C_D have each varied by at most CAUCHY_TOLERANCE |C_L(n)| over the last CAUCHY_WINDOW iterations
+(C_D is near zero in this inviscid flow, so both spreads are measured against the lift). The line
+`ratio X` gives OpenFOAM's wall time to that point over bfsi's. Also printed: the time to C_L within
++-0.1 % of each code's own final C_L (the first measure of this comparison, which depends on where a
+run stops). Python standard library only.
 """
 import csv
 import json
@@ -17,6 +22,19 @@ from pathlib import Path
 
 C_L_REFERENCE = 0.179783519  # Vassberg and Jameson (2010), benchmarks.md 5.1
 TOLERANCE = 1e-3             # +-0.1 % of the final C_L
+CAUCHY_TOLERANCE = 1e-5      # spread of C_L and C_D over the window, relative to |C_L|
+CAUCHY_WINDOW = 20           # iterations
+
+
+def cauchy_index(cl, cd, window=CAUCHY_WINDOW, tolerance=CAUCHY_TOLERANCE):
+    """First index n at which C_L and C_D have each varied by at most tolerance |C_L(n)| over the
+    last `window` iterations (n - window + 1 .. n); None if never."""
+    for n in range(window - 1, len(cl)):
+        band = tolerance * abs(cl[n])
+        lo = n - window + 1
+        if max(cl[lo:n + 1]) - min(cl[lo:n + 1]) <= band and max(cd[lo:n + 1]) - min(cd[lo:n + 1]) <= band:
+            return n
+    return None
 
 
 def settled_index(values, tolerance=TOLERANCE):
@@ -53,12 +71,18 @@ def bfsi_figures(work):
         rows = list(csv.DictReader(f))
     summary = json.loads((work / 'bfsi' / 'summary.json').read_text())
     cl = [float(r['cl']) for r in rows]
+    cd = [float(r['cd']) for r in rows]
     k = settled_index(cl)
+    n = cauchy_index(cl, cd)
     wall, rss = time_v(work / 'time.bfsi')
     drift, window = tail_drift(cl)
     return {
         'cells': summary['cells'],
         'iterations': int(float(rows[-1]['iteration'])),
+        'cauchy_iteration': int(float(rows[n]['iteration'])) if n is not None else None,
+        'time_to_cauchy': float(rows[n]['wall_s']) if n is not None else math.nan,
+        'cpu_to_cauchy': float(rows[n].get('cpu_s', 'nan')) if n is not None else math.nan,
+        'cl_at_cauchy': cl[n] if n is not None else math.nan,
         'settled_iteration': int(float(rows[k]['iteration'])),
         'time_to_cl': float(rows[k]['wall_s']),
         'cl': cl[-1],
@@ -88,14 +112,15 @@ def read_coefficients(path):
     return {n: [rows[t][i] for t in times] for i, n in enumerate(names) if i < len(rows[times[0]])}
 
 
-def openfoam_clock(log):
-    """Solver time (iteration) -> ClockTime (s, whole seconds) from an OpenFOAM log."""
+def openfoam_clock(log, key='ClockTime'):
+    """Solver time (iteration) -> ClockTime (wall s, whole seconds) or ExecutionTime (processor s)
+    from an OpenFOAM log."""
     out, t = {}, None
     for line in Path(log).read_text(errors='replace').splitlines():
         if line.startswith('Time = '):
             t = float(line.split()[2])
         elif t is not None and line.startswith('ExecutionTime'):
-            m = re.search(r'ClockTime = ([\d.eE+-]+)', line)
+            m = re.search(key + r' = ([\d.eE+-]+)', line)
             if m:
                 out[t] = float(m.group(1))
     return out
@@ -106,7 +131,9 @@ def openfoam_figures(work):
     c = read_coefficients(case / 'postProcessing' / 'forceCoeffs' / '0' / 'coefficient.dat')
     cl, it = c['Cl'], c['Time']
     k = settled_index(cl)
+    n = cauchy_index(cl, c['Cd'])
     clock = openfoam_clock(case / 'log.rhoSimpleFoam')
+    cpu = openfoam_clock(case / 'log.rhoSimpleFoam', 'ExecutionTime')
     cells = None
     for line in (case / 'log.checkMesh').read_text().splitlines():
         m = re.match(r'\s+cells:\s+(\d+)', line)
@@ -118,6 +145,10 @@ def openfoam_figures(work):
     return {
         'cells': cells,
         'iterations': int(it[-1]),
+        'cauchy_iteration': int(it[n]) if n is not None else None,
+        'time_to_cauchy': clock.get(it[n], math.nan) if n is not None else math.nan,
+        'cpu_to_cauchy': cpu.get(it[n], math.nan) if n is not None else math.nan,
+        'cl_at_cauchy': cl[n] if n is not None else math.nan,
         'settled_iteration': int(it[k]),
         'time_to_cl': clock.get(it[k], math.nan),
         'cl': cl[-1],
@@ -136,6 +167,10 @@ def main():
     rows = [
         ('cells', '%d', 'cells'),
         ('iterations run', '%d', 'iterations'),
+        ('iteration loads converge (*)', '%s', 'cauchy_iteration'),
+        ('wall to loads converged (*) [s]', '%.1f', 'time_to_cauchy'),
+        ('processor time to that point [s]', '%.1f', 'cpu_to_cauchy'),
+        ('C_L there', '%.6f', 'cl_at_cauchy'),
         ('iteration C_L settles (+-0.1 %)', '%d', 'settled_iteration'),
         ('wall to C_L +-0.1 % [s]', '%.1f', 'time_to_cl'),
         ('wall, whole run (time -v) [s]', '%.1f', 'wall'),
@@ -152,6 +187,7 @@ def main():
         else:
             cells = [fmt % d[key] if d[key] is not None else '?' for d in (b, o)]
         print('%-34s %14s %14s' % (label, cells[0], cells[1]))
+    print('(*) C_L and C_D each within %.0e |C_L| over the last %d iterations' % (CAUCHY_TOLERANCE, CAUCHY_WINDOW))
     print('bfsi: %s; OpenFOAM: %s' % (b['note'], o['note']))
     for name, d in (('bfsi', b), ('OpenFOAM', o)):
         if d['drift'] > TOLERANCE:
@@ -161,9 +197,14 @@ def main():
         print('WARNING: the meshes differ: bfsi %s cells, OpenFOAM %s cells' % (b['cells'], o['cells']))
     else:
         print('same mesh: %d cells in both (bfsi triangles = OpenFOAM prisms)' % b['cells'])
-    print('ratio OpenFOAM / bfsi, wall to C_L +-0.1 %%: %.2f' % (o['time_to_cl'] / b['time_to_cl']))
-    print('ratio OpenFOAM / bfsi, whole run:           %.2f (%d and %d iterations)'
+    for name, d in (('bfsi', b), ('OpenFOAM', o)):
+        if d['cauchy_iteration'] is None:
+            print('WARNING: %s loads never converged to the criterion (*): run it longer' % name)
+    print('OpenFOAM / bfsi, wall to C_L +-0.1 %% of own final: %.2f' % (o['time_to_cl'] / b['time_to_cl']))
+    print('OpenFOAM / bfsi, whole run: %.2f (%d and %d iterations)'
           % (o['wall'] / b['wall'], o['iterations'], b['iterations']))
+    print('OpenFOAM / bfsi, processor time to the loads converged (*): %.2f' % (o['cpu_to_cauchy'] / b['cpu_to_cauchy']))
+    print('ratio %.2f' % (o['time_to_cauchy'] / b['time_to_cauchy']))
 
 
 if __name__ == '__main__':
