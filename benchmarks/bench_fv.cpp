@@ -109,14 +109,14 @@ BlockSystem upwind_system(const mesh::Mesh& m) {
     const double flow = velocity.dot(m.face_area(f)), dissipation = 0.5 * m.face_area_magnitude(f);
     const Block left = (std::max(flow, 0.0) + dissipation) * coupling;
     const Index o = m.owner(f), nb = m.neighbour(f);
-    a.diagonal(o) += left;
+    a.diagonal(o) += left.cast<float>();
     if (nb < 0) continue;
     const Block right = (std::min(flow, 0.0) - dissipation) * coupling;
-    a.block(o, nb) += right;
-    a.block(nb, o) -= left;
-    a.diagonal(nb) -= right;
+    a.block(o, nb) += right.cast<float>();
+    a.block(nb, o) -= left.cast<float>();
+    a.diagonal(nb) -= right.cast<float>();
   }
-  for (Index c = 0; c < m.n_cells(); ++c) a.diagonal(c) += 10.0 * m.cell_volume(c) * Block::Identity();
+  for (Index c = 0; c < m.n_cells(); ++c) a.diagonal(c) += (10.0 * m.cell_volume(c) * Block::Identity()).cast<float>();
   return a;
 }
 

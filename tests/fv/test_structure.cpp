@@ -209,14 +209,14 @@ TEST(FvBlockSystem, PartsFactorizeTheirDiagonalBlocksAlone) {
   for (int i = 0; i < m.n_cells(); ++i) {
     for (int j : neighbours[static_cast<std::size_t>(i)]) {
       const Block b = Block::Constant(-0.1 - 0.01 * ((i + 3 * j) % 7)) + 0.02 * Block::Identity();
-      split.block(i, j) = b;
+      split.block(i, j) = b.cast<float>();
       const bool same = parts.part[static_cast<std::size_t>(i)] == parts.part[static_cast<std::size_t>(j)];
-      dropped.block(i, j) = same ? b : Block::Zero();
+      dropped.block(i, j) = same ? StoredBlock(b.cast<float>()) : StoredBlock::Zero();
       coupled += same ? 0 : 1;
     }
     const Block d = 4.0 * Block::Identity() + Block::Constant(0.05 * (i % 5));
-    split.diagonal(i) = d;
-    dropped.diagonal(i) = d;
+    split.diagonal(i) = d.cast<float>();
+    dropped.diagonal(i) = d.cast<float>();
   }
   EXPECT_GT(coupled, 0);
   EXPECT_LT(coupled, m.n_cells() / 2);  // coordinate bisection: a short interface

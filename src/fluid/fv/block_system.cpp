@@ -24,15 +24,15 @@ BlockSystem::BlockSystem(const std::vector<std::vector<int>>& neighbours) {
     }
     row_start_.push_back(static_cast<int>(column_.size()));
   }
-  blocks_.assign(column_.size(), Block::Zero());
+  blocks_.assign(column_.size(), StoredBlock::Zero());
   set_parts(std::vector<int>(neighbours.size(), 0));
 }
 
 void BlockSystem::set_zero() {
-  std::fill(blocks_.begin(), blocks_.end(), Block::Zero());
+  std::fill(blocks_.begin(), blocks_.end(), StoredBlock::Zero());
 }
 
-Block& BlockSystem::block(int i, int j) {
+StoredBlock& BlockSystem::block(int i, int j) {
   const auto first = column_.begin() + row_start_[static_cast<std::size_t>(i)];
   const auto last = column_.begin() + row_start_[static_cast<std::size_t>(i) + 1];
   const auto it = std::lower_bound(first, last, j);
@@ -55,7 +55,7 @@ void BlockSystem::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   for (int i = 0; i < n; ++i) {
     Eigen::Matrix<double, kNumVars, 1> sum = Eigen::Matrix<double, kNumVars, 1>::Zero();
     for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
-      sum.noalias() += blocks_[k] * x.segment<kNumVars>(kNumVars * column_[k]);
+      sum.noalias() += blocks_[k].cast<double>() * x.segment<kNumVars>(kNumVars * column_[k]);
     }
     y.segment<kNumVars>(kNumVars * i) = sum;
   }
@@ -72,7 +72,8 @@ void BlockSystem::factorize_part(int p) {
   std::vector<Block> row;  // row i of the factors, in double until it is stored
   for (int i : part_rows_[p]) {
     const int first = row_start_[i], last = row_start_[i + 1];
-    row.assign(blocks_.begin() + first, blocks_.begin() + last);
+    row.resize(static_cast<std::size_t>(last - first));
+    for (int kk = first; kk < last; ++kk) row[kk - first] = blocks_[kk].cast<double>();
     for (int kk = first; kk < last; ++kk) {
       const int k = column_[kk];
       if (k >= i) break;

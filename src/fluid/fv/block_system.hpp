@@ -12,6 +12,9 @@
 namespace bfsi::fluid::fv {
 
 using Block = Eigen::Matrix<double, kNumVars, kNumVars>;
+/// A stored block: the matrix and its factors keep single precision (the operator is a first-order
+/// approximation, the factors a preconditioner) and are computed with in double.
+using StoredBlock = Eigen::Matrix<float, kNumVars, kNumVars>;
 
 /// Block-sparse matrix whose pattern is a cell and its face neighbours (block CSR, columns sorted).
 class BlockSystem {
@@ -23,8 +26,8 @@ class BlockSystem {
   int n_rows() const { return static_cast<int>(row_start_.size()) - 1; }
   void set_zero();
   /// The block (i, j); j must be i or one of its neighbours.
-  Block& block(int i, int j);
-  Block& diagonal(int i) { return blocks_[static_cast<std::size_t>(diag_[static_cast<std::size_t>(i)])]; }
+  StoredBlock& block(int i, int j);
+  StoredBlock& diagonal(int i) { return blocks_[static_cast<std::size_t>(diag_[static_cast<std::size_t>(i)])]; }
 
   /// Splits the rows into parts, `part_of_row[i]` in 0..n_parts-1, one part per OpenMP thread:
   /// factorize() and precondition() then work on the diagonal block of each part alone, its rows in
@@ -36,8 +39,7 @@ class BlockSystem {
 
   /// y = A x (vectors of n_rows * 5, cell-major).
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
-  /// Incomplete block LU factorisation with the pattern of A (ILU(0)) of each part, kept apart from A
-  /// (in single precision).
+  /// Incomplete block LU factorisation with the pattern of A (ILU(0)) of each part, kept apart from A.
   void factorize();
   /// Applies the ILU(0) preconditioner: x = (LU)^-1 b.
   void precondition(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
@@ -61,10 +63,8 @@ class BlockSystem {
   std::vector<int> row_start_, column_, diag_;
   std::vector<int> part_;                    ///< part of each row
   std::vector<std::vector<int>> part_rows_;  ///< rows of each part, increasing
-  std::vector<Block> blocks_;
-  /// L and U off the diagonal, U_ii^-1 on it; computed in double, stored in single precision (the
-  /// preconditioner needs a few digits only, and the triangular solves read half the bytes)
-  std::vector<Eigen::Matrix<float, kNumVars, kNumVars>> lu_;
+  std::vector<StoredBlock> blocks_;
+  std::vector<StoredBlock> lu_;                       ///< L and U off the diagonal, U_ii^-1 on it
   std::vector<Eigen::VectorXd> basis_;                ///< GMRES workspace
   Eigen::VectorXd residual_, work_, preconditioned_;  ///< GMRES workspace
 };

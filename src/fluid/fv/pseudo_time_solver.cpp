@@ -187,8 +187,8 @@ void GmresSolver::assemble(const ImplicitStep& step) {
       }
     }
     if (nb >= 0) {
-      jacobian_.block(o, nb) = right - lv;
-      jacobian_.block(nb, o) = -left - lv;
+      jacobian_.block(o, nb) = (right - lv).cast<float>();
+      jacobian_.block(nb, o) = (-left - lv).cast<float>();
     } else {
       boundary_[static_cast<std::size_t>(f - ni)] = left + lv;
     }
@@ -203,9 +203,9 @@ void GmresSolver::assemble(const ImplicitStep& step) {
       if (nb < 0)
         d += boundary_[static_cast<std::size_t>(f - ni)];
       else
-        d -= jacobian_.block(o == c ? nb : o, c);
+        d -= jacobian_.block(o == c ? nb : o, c).cast<double>();
     }
-    jacobian_.diagonal(c) = d;
+    jacobian_.diagonal(c) = d.cast<float>();
   }
   jacobian_.factorize();
 }
