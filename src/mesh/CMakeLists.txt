@@ -1,3 +1,6 @@
 bfsi_add_library(mesh
   SOURCES mesh.cpp quality.cpp gmsh_io.cpp mesh_case.cpp
   DEPS bfsi_io bfsi_gmsh)
+# OpenMP only for GmshSession, which puts back the thread count that gmsh::initialize resets.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(bfsi_mesh PRIVATE OpenMP::OpenMP_CXX)
