@@ -24,14 +24,15 @@ BlockSystem::BlockSystem(const std::vector<std::vector<int>>& neighbours) {
     }
     row_start_.push_back(static_cast<int>(column_.size()));
   }
-  blocks_.assign(column_.size(), Block::Zero());
+  blocks_.assign(column_.size(), StoredBlock::Zero());
+  set_parts(std::vector<int>(neighbours.size(), 0));
 }
 
 void BlockSystem::set_zero() {
-  std::fill(blocks_.begin(), blocks_.end(), Block::Zero());
+  std::fill(blocks_.begin(), blocks_.end(), StoredBlock::Zero());
 }
 
-Block& BlockSystem::block(int i, int j) {
+StoredBlock& BlockSystem::block(int i, int j) {
   const auto first = column_.begin() + row_start_[static_cast<std::size_t>(i)];
   const auto last = column_.begin() + row_start_[static_cast<std::size_t>(i) + 1];
   const auto it = std::lower_bound(first, last, j);
@@ -39,98 +40,113 @@ Block& BlockSystem::block(int i, int j) {
   return blocks_[static_cast<std::size_t>(it - column_.begin())];
 }
 
+void BlockSystem::set_parts(std::vector<int> part_of_row) {
+  BFSI_REQUIRE(static_cast<int>(part_of_row.size()) == n_rows(), core::LogicError("set_parts: one part per row"));
+  part_ = std::move(part_of_row);
+  part_rows_.assign(part_.empty() ? 1 : static_cast<std::size_t>(*std::max_element(part_.begin(), part_.end()) + 1),
+                    {});
+  for (int i = 0; i < n_rows(); ++i) part_rows_[static_cast<std::size_t>(part_[i])].push_back(i);
+}
+
 void BlockSystem::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   const int n = n_rows();
   y.resize(x.size());
+#pragma omp parallel for num_threads(n_parts()) schedule(static)
   for (int i = 0; i < n; ++i) {
     Eigen::Matrix<double, kNumVars, 1> sum = Eigen::Matrix<double, kNumVars, 1>::Zero();
-    for (int k = row_start_[static_cast<std::size_t>(i)]; k < row_start_[static_cast<std::size_t>(i) + 1]; ++k) {
-      sum.noalias() +=
-          blocks_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+    for (int k = row_start_[i]; k < row_start_[i + 1]; ++k) {
+      sum.noalias() += blocks_[k].cast<double>() * x.segment<kNumVars>(kNumVars * column_[k]);
     }
     y.segment<kNumVars>(kNumVars * i) = sum;
   }
 }
 
 void BlockSystem::factorize() {
-  lu_ = blocks_;
-  const int n = n_rows();
-  inverse_diag_.assign(static_cast<std::size_t>(n), Block::Identity());
-  for (int i = 0; i < n; ++i) {
-    const int first = row_start_[static_cast<std::size_t>(i)], last = row_start_[static_cast<std::size_t>(i) + 1];
+  lu_.resize(blocks_.size());
+  const int parts = n_parts();
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+  for (int p = 0; p < parts; ++p) factorize_part(p);
+}
+
+void BlockSystem::factorize_part(int p) {
+  std::vector<Block> row;  // row i of the factors, in double until it is stored
+  for (int i : part_rows_[p]) {
+    const int first = row_start_[i], last = row_start_[i + 1];
+    row.resize(static_cast<std::size_t>(last - first));
+    for (int kk = first; kk < last; ++kk) row[kk - first] = blocks_[kk].cast<double>();
     for (int kk = first; kk < last; ++kk) {
-      const int k = column_[static_cast<std::size_t>(kk)];
+      const int k = column_[kk];
       if (k >= i) break;
+      if (part_[k] != p) continue;  // another part's column: dropped
       // L_ik = A_ik U_kk^-1; then A_ij -= L_ik U_kj for the j > k of row i that row k also has.
-      lu_[static_cast<std::size_t>(kk)] =
-          lu_[static_cast<std::size_t>(kk)] * inverse_diag_[static_cast<std::size_t>(k)];
-      const Block lik = lu_[static_cast<std::size_t>(kk)];
-      int kj = diag_[static_cast<std::size_t>(k)] + 1;
-      const int kend = row_start_[static_cast<std::size_t>(k) + 1];
+      const Block lik = row[kk - first] * lu_[diag_[k]].cast<double>();
+      row[kk - first] = lik;
+      int kj = diag_[k] + 1;
+      const int kend = row_start_[k + 1];
       for (int jj = kk + 1; jj < last && kj < kend; ++jj) {
-        const int j = column_[static_cast<std::size_t>(jj)];
-        while (kj < kend && column_[static_cast<std::size_t>(kj)] < j) ++kj;
-        if (kj < kend && column_[static_cast<std::size_t>(kj)] == j) {
-          lu_[static_cast<std::size_t>(jj)].noalias() -= lik * lu_[static_cast<std::size_t>(kj)];
-        }
+        const int j = column_[jj];
+        while (kj < kend && column_[kj] < j) ++kj;
+        if (kj < kend && column_[kj] == j && part_[j] == p) row[jj - first].noalias() -= lik * lu_[kj].cast<double>();
       }
     }
-    inverse_diag_[static_cast<std::size_t>(i)] =
-        lu_[static_cast<std::size_t>(diag_[static_cast<std::size_t>(i)])].inverse();
+    row[diag_[i] - first] = row[diag_[i] - first].inverse().eval();
+    for (int kk = first; kk < last; ++kk) lu_[kk] = row[kk - first].cast<float>();
   }
 }
 
 void BlockSystem::precondition(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
-  const int n = n_rows();
   x = b;
-  for (int i = 0; i < n; ++i) {
+  const int parts = n_parts();
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+  for (int p = 0; p < parts; ++p) solve_part(p, x);
+}
+
+void BlockSystem::solve_part(int p, Eigen::VectorXd& x) const {
+  const std::vector<int>& rows = part_rows_[p];
+  for (int i : rows) {  // L y = b, L unit lower triangular
     Eigen::Matrix<double, kNumVars, 1> sum = x.segment<kNumVars>(kNumVars * i);
-    for (int k = row_start_[static_cast<std::size_t>(i)]; k < diag_[static_cast<std::size_t>(i)]; ++k) {
-      sum.noalias() -=
-          lu_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+    for (int k = row_start_[i]; k < diag_[i]; ++k) {
+      const int j = column_[k];
+      if (part_[j] == p) sum.noalias() -= lu_[k].cast<double>() * x.segment<kNumVars>(kNumVars * j);
     }
     x.segment<kNumVars>(kNumVars * i) = sum;
   }
-  for (int i = n - 1; i >= 0; --i) {
+  for (auto it = rows.rbegin(); it != rows.rend(); ++it) {  // U x = y
+    const int i = *it;
     Eigen::Matrix<double, kNumVars, 1> sum = x.segment<kNumVars>(kNumVars * i);
-    for (int k = diag_[static_cast<std::size_t>(i)] + 1; k < row_start_[static_cast<std::size_t>(i) + 1]; ++k) {
-      sum.noalias() -=
-          lu_[static_cast<std::size_t>(k)] * x.segment<kNumVars>(kNumVars * column_[static_cast<std::size_t>(k)]);
+    for (int k = diag_[i] + 1; k < row_start_[i + 1]; ++k) {
+      const int j = column_[k];
+      if (part_[j] == p) sum.noalias() -= lu_[k].cast<double>() * x.segment<kNumVars>(kNumVars * j);
     }
-    x.segment<kNumVars>(kNumVars * i) = inverse_diag_[static_cast<std::size_t>(i)] * sum;
+    x.segment<kNumVars>(kNumVars * i) = lu_[diag_[i]].cast<double>() * sum;
   }
 }
 
 int BlockSystem::gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, int max_iterations,
-                       int restart) const {
+                       int restart) {
   return gmres([this](const Eigen::VectorXd& in, Eigen::VectorXd& out) { multiply(in, out); }, b, x, tolerance,
                max_iterations, restart);
 }
 
 int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
-                       int max_iterations, int restart) const {
+                       int max_iterations, int restart) {
   const Eigen::Index size = b.size();
   x = Eigen::VectorXd::Zero(size);
-  const double b_norm = b.norm();
+  const double b_norm = std::sqrt(b.dot(b));
   if (b_norm == 0.0) return 0;
   const int m = std::max(1, restart);
-  // The Krylov vectors live as long as the matrix: allocating them anew for every solve costs page
-  // faults (they are large enough for mmap) that showed as 5-10 % of a dual-time run.
-  std::vector<Eigen::VectorXd>& v = krylov_basis_;
-  std::vector<Eigen::VectorXd>& z = preconditioned_basis_;
+  // Right preconditioning with a fixed M: x = x0 + M^-1 V y (Saad, algorithm 9.5), so only the m + 1
+  // basis vectors are stored. The workspace is kept between calls.
+  std::vector<Eigen::VectorXd>& v = basis_;
   v.resize(static_cast<std::size_t>(m) + 1);
-  z.resize(static_cast<std::size_t>(m));
   Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m + 1, m);
   Eigen::VectorXd cs(m), sn(m), g(m + 1);
-  Eigen::VectorXd& r = residual_;
-  Eigen::VectorXd& w = product_;
-  r.resize(size);
-  w.resize(size);
+  Eigen::VectorXd &r = residual_, &w = work_, &z = preconditioned_;
   int total = 0;
   while (total < max_iterations) {
     apply(x, r);
     r = b - r;
-    double beta = r.norm();
+    const double beta = std::sqrt(r.dot(r));
     if (beta <= tolerance * b_norm) break;
     v[0] = r / beta;
     g.setZero();
@@ -138,13 +154,13 @@ int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::V
     h.setZero();
     int j = 0;
     for (; j < m && total < max_iterations; ++j, ++total) {
-      precondition(v[static_cast<std::size_t>(j)], z[static_cast<std::size_t>(j)]);
-      apply(z[static_cast<std::size_t>(j)], w);
+      precondition(v[static_cast<std::size_t>(j)], z);
+      apply(z, w);
       for (int i = 0; i <= j; ++i) {  // modified Gram-Schmidt
         h(i, j) = w.dot(v[static_cast<std::size_t>(i)]);
         w -= h(i, j) * v[static_cast<std::size_t>(i)];
       }
-      h(j + 1, j) = w.norm();
+      h(j + 1, j) = std::sqrt(w.dot(w));
       BFSI_REQUIRE(std::isfinite(h(j + 1, j)),
                    core::RuntimeError("GMRES: the linear system has non-finite entries (the Jacobian of a diverging "
                                       "solution); lower the CFL number or start at first order"));
@@ -167,14 +183,17 @@ int BlockSystem::gmres(const Operator& apply, const Eigen::VectorXd& b, Eigen::V
         break;
       }
     }
-    // x += Z y with H y = g (upper triangular).
+    // x += M^-1 V y with H y = g (upper triangular).
     Eigen::VectorXd y = Eigen::VectorXd::Zero(j);
     for (int i = j - 1; i >= 0; --i) {
       double s = g[i];
       for (int k = i + 1; k < j; ++k) s -= h(i, k) * y[k];
       y[i] = h(i, i) != 0.0 ? s / h(i, i) : 0.0;
     }
-    for (int i = 0; i < j; ++i) x += y[i] * z[static_cast<std::size_t>(i)];
+    w.setZero();
+    for (int i = 0; i < j; ++i) w += y[i] * v[static_cast<std::size_t>(i)];
+    precondition(w, z);
+    x += z;
     if (std::abs(g[j]) <= tolerance * b_norm) break;
   }
   return total;
