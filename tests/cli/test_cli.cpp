@@ -157,7 +157,8 @@ TEST(Cli, StepCountBeyondTheLimitIsAnInputError) {
   }
   // Less than half a step is no run at all, and an analysed window past the end no response.
   expect_input_error("check " + strip + " --set simulation.end_time=1e-4", "gives 0 steps");
-  expect_input_error("check " + strip + " --set simulation.end_time=0.4", "simulation.analysis_start = 0.5: the analysed window");
+  expect_input_error("check " + strip + " --set simulation.end_time=0.4",
+                     "simulation.analysis_start = 0.5: the analysed window");
   expect_input_error("check " + kCases + "vacuum/pitch_rate.toml --set vacuum.end_time=1e300", "vacuum.end_time");
   expect_input_error("check " + kCases + "coupling/added_mass_weak.toml --set added_mass.time_step=1e-300",
                      "added_mass.time_step");
@@ -188,7 +189,8 @@ TEST(Cli, ARunNeverMixesIntoTheFolderOfAnotherRun) {
   const std::string capsule = kCases + "capsule/with_strip.toml";
   const auto folder = scratch() / "earlier_run";
   std::filesystem::remove_all(folder);
-  const std::string shorten = " --set simulation.end_time=0.02 --set simulation.analysis_start=0 --out " + folder.string();
+  const std::string shorten =
+      " --set simulation.end_time=0.02 --set simulation.analysis_start=0 --out " + folder.string();
   ASSERT_EQ(run("-q run " + capsule + shorten).code, 0);
   const std::string summary = slurp(folder / "summary.json");
   const std::string resolved = slurp(folder / "case.resolved.toml");
@@ -205,8 +207,8 @@ TEST(Cli, ARunNeverMixesIntoTheFolderOfAnotherRun) {
   EXPECT_EQ(slurp(folder / "log.txt"), log);
   // --force replaces the earlier run as a whole: no file of it is left beside the new one.
   bfsi::testing::write_file(folder, "stale_from_earlier_run.csv", "x\n1\n");
-  ASSERT_EQ(run("-q run " + capsule + " --force --set simulation.end_time=0.25 --set simulation.analysis_start=0 --out " +
-                folder.string())
+  ASSERT_EQ(run("-q run " + capsule +
+                " --force --set simulation.end_time=0.25 --set simulation.analysis_start=0 --out " + folder.string())
                 .code,
             0);
   EXPECT_FALSE(std::filesystem::exists(folder / "stale_from_earlier_run.csv"));
@@ -239,7 +241,8 @@ TEST(Cli, MeshAndModesRunOnEveryShippedCaseOfTheirKind) {
   // Every case with a [mesh] builds it (coarsened with --set where its generator allows) and every
   // case with a [strip] gives its modes; each must exit 0 and print its report.
   const std::map<std::string, std::string> coarser = {
-      {"naca0012", " --set mesh.naca0012.surface_size=0.2 --set mesh.naca0012.edge_size=0.05 --set mesh.naca0012.refinement=0"},
+      {"naca0012",
+       " --set mesh.naca0012.surface_size=0.2 --set mesh.naca0012.edge_size=0.05 --set mesh.naca0012.refinement=0"},
       {"channel_cylinder", " --set mesh.channel_cylinder.size=0.08 --set mesh.channel_cylinder.cylinder_size=0.03"},
   };
   int meshes = 0, strips = 0, skipped = 0;

@@ -12,9 +12,12 @@ namespace bfsi::fluid::fv {
 
 std::string to_string(TimeScheme scheme) {
   switch (scheme) {
-    case TimeScheme::explicit_rk3: return "rk3";
-    case TimeScheme::implicit: return "implicit";
-    case TimeScheme::bdf2: return "bdf2";
+    case TimeScheme::explicit_rk3:
+      return "rk3";
+    case TimeScheme::implicit:
+      return "implicit";
+    case TimeScheme::bdf2:
+      return "bdf2";
   }
   return "unknown";
 }
@@ -28,9 +31,12 @@ TimeScheme parse_time_scheme(const std::string& name) {
 
 std::string to_string(LinearSolver solver) {
   switch (solver) {
-    case LinearSolver::lusgs: return "lusgs";
-    case LinearSolver::gmres: return "gmres";
-    case LinearSolver::newton_krylov: return "newton_krylov";
+    case LinearSolver::lusgs:
+      return "lusgs";
+    case LinearSolver::gmres:
+      return "gmres";
+    case LinearSolver::newton_krylov:
+      return "newton_krylov";
   }
   return "gmres";
 }
@@ -44,9 +50,12 @@ LinearSolver parse_linear_solver(const std::string& name) {
 
 std::string to_string(Limiter limiter) {
   switch (limiter) {
-    case Limiter::none: return "none";
-    case Limiter::barth_jespersen: return "barth_jespersen";
-    case Limiter::venkatakrishnan: return "venkatakrishnan";
+    case Limiter::none:
+      return "none";
+    case Limiter::barth_jespersen:
+      return "barth_jespersen";
+    case Limiter::venkatakrishnan:
+      return "venkatakrishnan";
   }
   return "unknown";
 }
@@ -80,15 +89,24 @@ Primitive FreeStream::primitive(const IdealGas& gas) const {
 void declare_schema(io::Schema& schema) {
   schema.section("fluid.fv", "Finite-volume compressible flow solver (Euler / laminar Navier-Stokes).");
   schema.add_string("fluid.fv.flux", "roe").choices({"roe", "hllc", "ausm_up", "rusanov"}).doc("Convective flux");
-  schema.add_real("fluid.fv.entropy_fix", 0.1).range(0.0, 1.0).unit("-")
+  schema.add_real("fluid.fv.entropy_fix", 0.1)
+      .range(0.0, 1.0)
+      .unit("-")
       .doc("Roe: Harten's entropy-fix width as a fraction of the speed of sound");
-  schema.add_real("fluid.fv.entropy_fix_linear", 0.05).range(0.0, 1.0).unit("-")
-      .doc("Roe: entropy-fix width of the entropy and shear waves (0 keeps contacts exact; > 0 helps steady convergence)");
-  schema.add_real("fluid.fv.mach_ref", 0.3).range(1e-4, 1.0).unit("-")
+  schema.add_real("fluid.fv.entropy_fix_linear", 0.05)
+      .range(0.0, 1.0)
+      .unit("-")
+      .doc(
+          "Roe: entropy-fix width of the entropy and shear waves (0 keeps contacts exact; > 0 helps steady "
+          "convergence)");
+  schema.add_real("fluid.fv.mach_ref", 0.3)
+      .range(1e-4, 1.0)
+      .unit("-")
       .doc("AUSM+-up: reference Mach number of the low-speed scaling (about the free-stream Mach)");
   schema.add_integer("fluid.fv.order", 2).range(1, 2).doc("Spatial order: 1 or 2 (MUSCL, least-squares gradients)");
   schema.add_string("fluid.fv.limiter", "venkatakrishnan")
-      .choices({"none", "barth_jespersen", "venkatakrishnan"}).doc("Slope limiter of the reconstruction");
+      .choices({"none", "barth_jespersen", "venkatakrishnan"})
+      .doc("Slope limiter of the reconstruction");
   schema.add_real("fluid.fv.venkatakrishnan_k", 5.0).positive().unit("-").doc("Venkatakrishnan's constant K");
   schema.add_bool("fluid.fv.low_mach_fix", false)
       .doc("Roe: Rieper's low-Mach fix (acoustic velocity jump scaled by min(1, M)); for flows below M ~ 0.2");
@@ -102,16 +120,21 @@ void declare_schema(io::Schema& schema) {
   schema.add_real("fluid.fv.gas.mu_ref", 1.716e-5).non_negative().unit("Pa s").doc("Sutherland: viscosity at t_ref");
   schema.add_real("fluid.fv.gas.t_ref", 273.15).positive().unit("K").doc("Sutherland: reference temperature");
   schema.add_real("fluid.fv.gas.sutherland", 110.4).non_negative().unit("K").doc("Sutherland's constant S");
-  schema.add_string("fluid.fv.gas.viscosity_law", "sutherland").choices({"sutherland", "constant"})
+  schema.add_string("fluid.fv.gas.viscosity_law", "sutherland")
+      .choices({"sutherland", "constant"})
       .doc("sutherland: mu(T) by Sutherland's law; constant: mu = mu_ref everywhere");
 
   schema.section("fluid.fv.preconditioning",
                  "Low-Mach preconditioning of the pseudo-time derivative (Weiss-Smith; implicit and dual-time runs).");
   schema.add_bool("fluid.fv.preconditioning.enabled", false)
       .doc("Precondition the pseudo-time term (convergence independent of the Mach number below M ~ 0.3)");
-  schema.add_real("fluid.fv.preconditioning.cutoff", 1.0).range(1e-6, 100.0).unit("-")
+  schema.add_real("fluid.fv.preconditioning.cutoff", 1.0)
+      .range(1e-6, 100.0)
+      .unit("-")
       .doc("Reference velocity Ur >= cutoff |u_inf| (regularity at stagnation points)");
-  schema.add_real("fluid.fv.preconditioning.unsteady_length", 0.0).non_negative().unit("m")
+  schema.add_real("fluid.fv.preconditioning.unsteady_length", 0.0)
+      .non_negative()
+      .unit("m")
       .doc("Dual time: Ur >= length / (pi dt) (Venkateswaran-Merkle); 0: fluid.fv.loads.reference_length");
 
   schema.section("fluid.fv.freestream", "Free stream: far-field state and reference of the coefficients.");
@@ -122,77 +145,120 @@ void declare_schema(io::Schema& schema) {
   schema.add_real("fluid.fv.freestream.temperature", 288.15).positive().unit("K").doc("Static temperature");
   schema.add_bool("fluid.fv.freestream.vortex_correction", false)
       .doc("2D: far-field state = free stream + compressible point vortex of the current lift (Usab-Murman)");
-  schema.add_reals("fluid.fv.freestream.vortex_centre", {0.25, 0.0, 0.0}).min_size(3).unit("m")
+  schema.add_reals("fluid.fv.freestream.vortex_centre", {0.25, 0.0, 0.0})
+      .min_size(3)
+      .unit("m")
       .doc("Centre of the far-field point vortex (about the quarter chord)");
 
   schema.section("fluid.fv.time", "Time integration and convergence.");
-  schema.add_string("fluid.fv.time.scheme", "implicit").choices({"rk3", "implicit", "bdf2"})
-      .doc("rk3: explicit SSP-RK3; implicit: backward Euler in pseudo time (steady); bdf2: dual time stepping (the "
-           "pseudo-time steps use linear_solver)");
+  schema.add_string("fluid.fv.time.scheme", "implicit")
+      .choices({"rk3", "implicit", "bdf2"})
+      .doc(
+          "rk3: explicit SSP-RK3; implicit: backward Euler in pseudo time (steady); bdf2: dual time stepping (the "
+          "pseudo-time steps use linear_solver)");
   schema.add_real("fluid.fv.time.cfl", 5.0).positive().unit("-").doc("CFL number (start of the ramp if implicit)");
   schema.add_real("fluid.fv.time.cfl_max", 1000.0).positive().unit("-").doc("Implicit: largest CFL number");
   schema.add_real("fluid.fv.time.cfl_growth", 1.2).range(1.0, 10.0).unit("-").doc("Implicit: CFL factor per iteration");
-  schema.add_integer("fluid.fv.time.first_order_iterations", 0).range(0, 1000000)
+  schema.add_integer("fluid.fv.time.first_order_iterations", 0)
+      .range(0, 1000000)
       .doc("Steady: first-order iterations before switching to second order");
   schema.add_integer("fluid.fv.time.max_iterations", 5000).range(1, 100000000).doc("Steady: most iterations");
-  schema.add_real("fluid.fv.time.tolerance", 1e-8).positive().unit("-")
+  schema.add_real("fluid.fv.time.tolerance", 1e-8)
+      .positive()
+      .unit("-")
       .doc("Steady: stop when the density residual has dropped by this factor");
-  schema.add_real("fluid.fv.time.coefficient_tolerance", 0.0).non_negative().unit("-")
-      .doc("Steady: also stop when C_L and C_D each vary by less than this over coefficient_window iterations (0: off)");
-  schema.add_integer("fluid.fv.time.coefficient_window", 20).range(2, 100000)
+  schema.add_real("fluid.fv.time.coefficient_tolerance", 0.0)
+      .non_negative()
+      .unit("-")
+      .doc(
+          "Steady: also stop when C_L and C_D each vary by less than this over coefficient_window iterations (0: off)");
+  schema.add_integer("fluid.fv.time.coefficient_window", 20)
+      .range(2, 100000)
       .doc("Steady: iterations over which coefficient_tolerance is checked");
-  schema.add_string("fluid.fv.time.linear_solver", "gmres").choices({"gmres", "lusgs", "newton_krylov"})
-      .doc("Implicit steps: gmres (first-order Jacobian, block ILU(0)), lusgs (matrix-free LU-SGS) or newton_krylov "
-           "(Jacobian-free products of the second-order residual, preconditioned by the first-order ILU(0))");
+  schema.add_string("fluid.fv.time.linear_solver", "gmres")
+      .choices({"gmres", "lusgs", "newton_krylov"})
+      .doc(
+          "Implicit steps: gmres (first-order Jacobian, block ILU(0)), lusgs (matrix-free LU-SGS) or newton_krylov "
+          "(Jacobian-free products of the second-order residual, preconditioned by the first-order ILU(0))");
   schema.add_integer("fluid.fv.time.krylov_iterations", 30).range(1, 1000).doc("gmres: most iterations per step");
-  schema.add_real("fluid.fv.time.krylov_tolerance", 0.05).range(1e-12, 1.0).unit("-")
+  schema.add_real("fluid.fv.time.krylov_tolerance", 0.05)
+      .range(1e-12, 1.0)
+      .unit("-")
       .doc("gmres: relative drop of the linear residual per step");
   schema.add_real("fluid.fv.time.time_step", 0.0).non_negative().unit("s").doc("Unsteady: physical time step");
   schema.add_integer("fluid.fv.time.steps", 0).range(0, 100000000).doc("Unsteady: physical steps (0: steady run)");
-  schema.add_integer("fluid.fv.time.inner_iterations", 40).range(1, 100000)
+  schema.add_integer("fluid.fv.time.inner_iterations", 40)
+      .range(1, 100000)
       .doc("Dual time: most pseudo-time iterations per physical step");
-  schema.add_real("fluid.fv.time.inner_tolerance", 1e-3).positive().unit("-")
+  schema.add_real("fluid.fv.time.inner_tolerance", 1e-3)
+      .positive()
+      .unit("-")
       .doc("Dual time: drop of the unsteady residual that ends a physical step");
 
   schema.section("fluid.fv.loads", "Forces and moments on wall patches (Eqs. 17-18 of the paper).");
   schema.add_strings("fluid.fv.loads.patches", {}).doc("Patches to integrate; empty: every wall patch");
   schema.add_reals("fluid.fv.loads.moment_point", {0.25, 0.0, 0.0}).min_size(3).unit("m").doc("Moment reference point");
   schema.add_real("fluid.fv.loads.reference_length", 1.0).positive().unit("m").doc("Reference length of C_m");
-  schema.add_real("fluid.fv.loads.reference_area", 1.0).positive().unit("m^2")
+  schema.add_real("fluid.fv.loads.reference_area", 1.0)
+      .positive()
+      .unit("m^2")
       .doc("Reference area of the coefficients (2D: per unit span, the chord)");
 
   schema.section("fluid.fv.output", "Output of the flow run.");
   schema.add_integer("fluid.fv.output.monitor_interval", 10).range(1, 1000000).doc("Iterations between log lines");
-  schema.add_integer("fluid.fv.output.field_interval", 0).range(0, 1000000)
+  schema.add_integer("fluid.fv.output.field_interval", 0)
+      .range(0, 1000000)
       .doc("Unsteady: physical steps between VTU fields (0: only the last)");
-  schema.add_reals("fluid.fv.output.probes", {}).unit("m")
-      .doc("Points x, y, z (three numbers each) where the state is sampled: probes.csv per step, summary.json at the end");
-  schema.add_reals("fluid.fv.output.probe_line", {}).doc(
-      "A line of probes: x0, y0, z0, x1, y1, z1, n (n points from the first end to the second), added to probes");
-  schema.add_real("fluid.fv.output.analysis_start", 0.0).non_negative().unit("s")
-      .doc("Unsteady: start of the periodic figures in summary.json (lift and drag extremes, frequency, Strouhal "
-           "number; 0: the second half of the run)");
-  schema.add_integer("fluid.fv.output.checkpoint_interval", 0).range(0, 100000000)
+  schema.add_reals("fluid.fv.output.probes", {})
+      .unit("m")
+      .doc(
+          "Points x, y, z (three numbers each) where the state is sampled: probes.csv per step, summary.json at the "
+          "end");
+  schema.add_reals("fluid.fv.output.probe_line", {})
+      .doc("A line of probes: x0, y0, z0, x1, y1, z1, n (n points from the first end to the second), added to probes");
+  schema.add_real("fluid.fv.output.analysis_start", 0.0)
+      .non_negative()
+      .unit("s")
+      .doc(
+          "Unsteady: start of the periodic figures in summary.json (lift and drag extremes, frequency, Strouhal "
+          "number; 0: the second half of the run)");
+  schema.add_integer("fluid.fv.output.checkpoint_interval", 0)
+      .range(0, 100000000)
       .doc("Unsteady: physical steps between checkpoints (checkpoint.bin; 0: only at the end)");
 
   io::Schema boundary;
   boundary.add_string("patch", "").required().doc("Mesh patch name");
   boundary.add_string("type", "farfield")
-      .choices({"farfield", "inflow_total", "inflow_velocity", "outflow_pressure", "slip_wall", "symmetry", "wall_adiabatic",
-                "wall_isothermal", "dirichlet"})
+      .choices({"farfield", "inflow_total", "inflow_velocity", "outflow_pressure", "slip_wall", "symmetry",
+                "wall_adiabatic", "wall_isothermal", "dirichlet"})
       .doc("Boundary condition");
-  boundary.add_real("pressure", 0.0).non_negative().unit("Pa")
+  boundary.add_real("pressure", 0.0)
+      .non_negative()
+      .unit("Pa")
       .doc("outflow_pressure: static pressure; inflow_total: total pressure (0: from the free stream)");
-  boundary.add_real("temperature", 0.0).non_negative().unit("K")
+  boundary.add_real("temperature", 0.0)
+      .non_negative()
+      .unit("K")
       .doc("inflow_total: total temperature (0: from the free stream); wall_isothermal: wall temperature");
-  boundary.add_reals("direction", {0.0, 0.0, 0.0}).min_size(3).unit("-")
+  boundary.add_reals("direction", {0.0, 0.0, 0.0})
+      .min_size(3)
+      .unit("-")
       .doc("inflow_total: flow direction (zero: the free-stream direction)");
-  boundary.add_reals("velocity", {0.0, 0.0, 0.0}).min_size(3).unit("m/s")
-      .doc("No-slip walls: wall velocity; inflow_velocity: the inflow velocity (its peak for a parabolic profile; zero: the free stream's)");
-  boundary.add_string("profile", "uniform").choices({"uniform", "parabolic"})
+  boundary.add_reals("velocity", {0.0, 0.0, 0.0})
+      .min_size(3)
+      .unit("m/s")
+      .doc(
+          "No-slip walls: wall velocity; inflow_velocity: the inflow velocity (its peak for a parabolic profile; zero: "
+          "the free stream's)");
+  boundary.add_string("profile", "uniform")
+      .choices({"uniform", "parabolic"})
       .doc("inflow_velocity: uniform, or parabolic u 4 s (1 - s) across profile_bounds (a channel inflow)");
-  boundary.add_integer("profile_axis", 1).range(0, 2).doc("inflow_velocity, parabolic: coordinate across the inlet (0 x, 1 y, 2 z)");
-  boundary.add_reals("profile_bounds", {0.0, 1.0}).min_size(2).unit("m")
+  boundary.add_integer("profile_axis", 1)
+      .range(0, 2)
+      .doc("inflow_velocity, parabolic: coordinate across the inlet (0 x, 1 y, 2 z)");
+  boundary.add_reals("profile_bounds", {0.0, 1.0})
+      .min_size(2)
+      .unit("m")
       .doc("inflow_velocity, parabolic: the walls' coordinates where the velocity vanishes");
   schema.add_table_array("fluid.fv.boundary", std::move(boundary)).doc("One [[fluid.fv.boundary]] table per patch");
 }
@@ -241,18 +307,20 @@ Settings settings_from_case(const io::Case& config) {
   s.inner_iterations = static_cast<int>(config.integer("fluid.fv.time.inner_iterations"));
   s.inner_tolerance = config.real("fluid.fv.time.inner_tolerance");
   if (s.steps > 0 && s.time_step <= 0.0) {
-    throw core::InputError(config.describe("fluid.fv.time.time_step", "an unsteady run (steps > 0) needs time_step > 0"));
+    throw core::InputError(
+        config.describe("fluid.fv.time.time_step", "an unsteady run (steps > 0) needs time_step > 0"));
   }
   if (s.steps > 0 && s.scheme == TimeScheme::implicit) {
-    throw core::InputError(config.describe("fluid.fv.time.scheme",
-                                           "'implicit' is for steady runs; use 'bdf2' (or 'rk3') with steps > 0"));
+    throw core::InputError(
+        config.describe("fluid.fv.time.scheme", "'implicit' is for steady runs; use 'bdf2' (or 'rk3') with steps > 0"));
   }
   if (s.steps == 0 && s.scheme == TimeScheme::bdf2) {
     throw core::InputError(config.describe("fluid.fv.time.steps", "scheme 'bdf2' needs steps > 0 and time_step"));
   }
   if (s.preconditioning.enabled && s.linear_solver == LinearSolver::lusgs) {
-    throw core::InputError(config.describe("fluid.fv.preconditioning.enabled",
-                                           "lusgs has no preconditioned form; use linear_solver = gmres or newton_krylov"));
+    throw core::InputError(
+        config.describe("fluid.fv.preconditioning.enabled",
+                        "lusgs has no preconditioned form; use linear_solver = gmres or newton_krylov"));
   }
   if (s.preconditioning.enabled && s.scheme == TimeScheme::explicit_rk3) {
     throw core::InputError(config.describe("fluid.fv.preconditioning.enabled",
@@ -260,7 +328,8 @@ Settings settings_from_case(const io::Case& config) {
   }
   if (s.preconditioning.enabled && s.flux == FluxScheme::roe) {
     // The dissipation consistent with the preconditioner (Weiss-Smith), with the same cut-off.
-    s.flux_options.preconditioning_floor = s.preconditioning.cutoff * s.freestream.primitive(s.gas).segment<3>(1).norm();
+    s.flux_options.preconditioning_floor =
+        s.preconditioning.cutoff * s.freestream.primitive(s.gas).segment<3>(1).norm();
   }
   s.load_patches = config.strings("fluid.fv.loads.patches");
   s.farfield_vortex = config.boolean("fluid.fv.freestream.vortex_correction");
