@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 #include "core/error.hpp"
 #include "io/files.hpp"
@@ -15,17 +14,21 @@ namespace bfsi::sim {
 
 namespace {
 
-/// The largest (sign +1) or smallest (sign -1) value of y over [first, y.size()), refined by a parabola
-/// through the extreme sample and its neighbours.
-double extreme(const std::vector<double>& y, std::size_t first, double sign) {
-  std::size_t best = first;
-  for (std::size_t i = first; i < y.size(); ++i) {
-    if (sign * y[i] > sign * y[best]) best = i;
+/// The largest (sign +1) or smallest (sign -1) of the extrema of that kind; without one, the extreme
+/// sample of [first, end).
+double extreme(const std::vector<double>& y, const std::vector<Extremum>& extrema, std::size_t first, double sign) {
+  const bool maximum = sign > 0.0;
+  double best = sign * y[first];
+  bool found = false;
+  for (const Extremum& e : extrema) {
+    if (e.maximum != maximum) continue;
+    best = found ? std::max(best, sign * e.value) : sign * e.value;
+    found = true;
   }
-  if (best == first || best + 1 >= y.size()) return y[best];
-  const double a = y[best - 1], b = y[best], c = y[best + 1];
-  const double curvature = a - 2.0 * b + c;
-  return curvature != 0.0 ? b - 0.125 * (c - a) * (c - a) / curvature : b;
+  if (!found) {
+    for (std::size_t i = first; i < y.size(); ++i) best = std::max(best, sign * y[i]);
+  }
+  return sign * best;
 }
 
 /// Trapezoidal mean of y over samples [first, last].
@@ -34,32 +37,6 @@ double mean(const std::vector<double>& t, const std::vector<double>& y, std::siz
   for (std::size_t i = first + 1; i <= last; ++i) sum += 0.5 * (y[i] + y[i - 1]) * (t[i] - t[i - 1]);
   const double span = t[last] - t[first];
   return span > 0.0 ? sum / span : y[first];
-}
-
-/// The samples of the first and last local maxima of y in [first, end): the whole periods of the
-/// window; the whole window when y has fewer than two maxima.
-std::pair<std::size_t, std::size_t> whole_periods(const std::vector<double>& y, std::size_t first) {
-  std::size_t lo = 0, hi = 0;
-  for (std::size_t i = first + 1; i + 1 < y.size(); ++i) {
-    if (!(y[i] > y[i - 1] && y[i] >= y[i + 1])) continue;
-    if (lo == 0) lo = i;
-    hi = i;
-  }
-  return hi > lo ? std::pair{lo, hi} : std::pair{first, y.size() - 1};
-}
-
-/// Time of the last maximum of y (parabolic fit) at or before `latest`, -1 if none.
-double last_maximum_before(const std::vector<double>& t, const std::vector<double>& y, std::size_t first,
-                           double latest) {
-  for (std::size_t i = y.size() - 2; i > first; --i) {
-    if (t[i] > latest || !(y[i] > y[i - 1] && y[i] >= y[i + 1])) continue;
-    const double a = y[i - 1], b = y[i], c = y[i + 1];
-    const double curvature = a - 2.0 * b + c;
-    const double shift = curvature != 0.0 ? 0.5 * (a - c) / curvature : 0.0;  // in steps
-    const double ti = t[i] + shift * (shift > 0.0 ? t[i + 1] - t[i] : t[i] - t[i - 1]);
-    if (ti <= latest) return ti;
-  }
-  return -1.0;
 }
 
 double interpolate(const std::vector<double>& t, const std::vector<double>& y, double at) {
@@ -85,12 +62,20 @@ PeriodicFlowFigures analyse_periodic_flow(const std::vector<double>& time, const
   if (first + 3 > time.size()) return f;
   f.window_start = time[first];
   f.window_end = time.back();
-  f.cl_max = extreme(cl, first, 1.0);
-  f.cl_min = extreme(cl, first, -1.0);
-  f.cd_max = extreme(cd, first, 1.0);
-  f.cd_min = extreme(cd, first, -1.0);
-  // Means over the whole lift periods of the window (a part period would bias them).
-  const auto [lo, hi] = whole_periods(cl, first);
+  const std::vector<Extremum> lift_extrema = find_extrema(time, cl, f.window_start);
+  const std::vector<Extremum> drag_extrema = find_extrema(time, cd, f.window_start);
+  f.cl_max = extreme(cl, lift_extrema, first, 1.0);
+  f.cl_min = extreme(cl, lift_extrema, first, -1.0);
+  f.cd_max = extreme(cd, drag_extrema, first, 1.0);
+  f.cd_min = extreme(cd, drag_extrema, first, -1.0);
+  // Means over the whole lift periods of the window, first to last maximum (a part period would bias
+  // them); over the whole window with fewer than two maxima.
+  std::vector<const Extremum*> maxima;
+  for (const Extremum& e : lift_extrema) {
+    if (e.maximum) maxima.push_back(&e);
+  }
+  const std::size_t lo = maxima.size() >= 2 ? maxima.front()->sample : first;
+  const std::size_t hi = maxima.size() >= 2 ? maxima.back()->sample : time.size() - 1;
   f.cl_mean = mean(time, cl, lo, hi);
   f.cd_mean = mean(time, cd, lo, hi);
   const Oscillation lift = analyse_oscillation(time, cl, f.window_start);
@@ -99,11 +84,14 @@ PeriodicFlowFigures analyse_periodic_flow(const std::vector<double>& time, const
   f.periods = lift.n_peaks;
   f.strouhal = reference_speed > 0.0 ? f.frequency * reference_length / reference_speed : 0.0;
   if (f.frequency > 0.0 && !probe_times.empty()) {
-    const double half = 0.5 / f.frequency;
-    const double t0 = last_maximum_before(time, cl, first, std::min(time.back(), probe_times.back()) - half);
-    if (t0 >= f.window_start) {
-      f.half_period_time = t0 + half;
-      for (const auto& p : probe_pressures) f.half_period_pressures.push_back(interpolate(probe_times, p, t0 + half));
+    // The last lift maximum t0 with t0 + 1 / (2 f) inside the histories.
+    const double half = 0.5 / f.frequency, latest = std::min(time.back(), probe_times.back()) - half;
+    for (auto it = maxima.rbegin(); it != maxima.rend(); ++it) {
+      if ((*it)->time > latest) continue;
+      f.half_period_time = (*it)->time + half;
+      for (const auto& p : probe_pressures)
+        f.half_period_pressures.push_back(interpolate(probe_times, p, f.half_period_time));
+      break;
     }
   }
   return f;

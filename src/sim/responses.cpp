@@ -19,6 +19,20 @@ std::pair<double, double> parabola_vertex(double a, double b, double c) {
 
 }  // namespace
 
+std::vector<Extremum> find_extrema(const std::vector<double>& t, const std::vector<double>& y, double t_start) {
+  if (t.size() != y.size()) throw core::LogicError("find_extrema: t and y differ in length");
+  const auto first = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), t_start) - t.begin());
+  std::vector<Extremum> out;
+  for (std::size_t i = std::max<std::size_t>(first, 1); i + 1 < y.size(); ++i) {
+    const bool is_max = y[i] > y[i - 1] && y[i] >= y[i + 1];
+    const bool is_min = y[i] < y[i - 1] && y[i] <= y[i + 1];
+    if (!is_max && !is_min) continue;
+    const auto [offset, value] = parabola_vertex(y[i - 1], y[i], y[i + 1]);
+    out.push_back({i, t[i] + offset * 0.5 * (t[i + 1] - t[i - 1]), value, is_max});
+  }
+  return out;
+}
+
 Oscillation analyse_oscillation(const std::vector<double>& t, const std::vector<double>& y, double t_start) {
   if (t.size() != y.size()) throw core::LogicError("analyse_oscillation: t and y differ in length");
   Oscillation result;
@@ -27,22 +41,12 @@ Oscillation analyse_oscillation(const std::vector<double>& t, const std::vector<
   for (std::size_t i = first; i < y.size(); ++i) result.peak_abs = std::max(result.peak_abs, std::abs(y[i]));
   if (t.size() < first + 3) return result;
 
-  std::vector<double> peak_times, peaks, valleys, extremum_times;
+  std::vector<double> peaks, valleys, extremum_times;
   double peak_abs = 0.0;
-  for (std::size_t i = std::max<std::size_t>(first, 1); i + 1 < y.size(); ++i) {
-    const bool is_max = y[i] > y[i - 1] && y[i] >= y[i + 1];
-    const bool is_min = y[i] < y[i - 1] && y[i] <= y[i + 1];
-    if (!is_max && !is_min) continue;
-    const auto [offset, value] = parabola_vertex(y[i - 1], y[i], y[i + 1]);
-    const double step = 0.5 * (t[i + 1] - t[i - 1]);
-    extremum_times.push_back(t[i] + offset * step);
-    peak_abs = std::max(peak_abs, std::abs(value));
-    if (is_max) {
-      peak_times.push_back(t[i] + offset * step);
-      peaks.push_back(value);
-    } else {
-      valleys.push_back(value);
-    }
+  for (const Extremum& e : find_extrema(t, y, t_start)) {
+    extremum_times.push_back(e.time);
+    peak_abs = std::max(peak_abs, std::abs(e.value));
+    (e.maximum ? peaks : valleys).push_back(e.value);
   }
   if (!extremum_times.empty()) result.peak_abs = peak_abs;
   double area = 0.0;
@@ -60,8 +64,8 @@ Oscillation analyse_oscillation(const std::vector<double>& t, const std::vector<
   }
   // Successive extrema are half a period apart: a maximum and a minimum already give a frequency.
   if (extremum_times.size() >= 2) {
-    result.frequency = static_cast<double>(extremum_times.size() - 1) /
-                       (2.0 * (extremum_times.back() - extremum_times.front()));
+    result.frequency =
+        static_cast<double>(extremum_times.size() - 1) / (2.0 * (extremum_times.back() - extremum_times.front()));
   }
   return result;
 }
