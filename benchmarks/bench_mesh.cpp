@@ -1,7 +1,8 @@
 // Mesh motion cost: one RBF deformation (Wendland C2, full control-point set and greedy sets) of the
 // flap-behind-square mesh of about 20k cells with the flap bent to a tip deflection of L/4, the greedy
 // fit alone, the motion quality check, rigid motion, Mesh::set_nodes for comparison, and the
-// conservative remap onto a second mesh of the same region (overlaps, then one transfer of 4 variables).
+// conservative remap onto a second mesh of the same region (overlaps, then one transfer of 4 variables),
+// and a re-meshing inside the same boundary with and without the second-order transfer.
 //   build/release/benchmarks/bench_mesh --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -12,6 +13,7 @@
 #include "mesh/plate_meshes.hpp"
 #include "mesh/rbf_deformation.hpp"
 #include "mesh/remap.hpp"
+#include "mesh/remesh.hpp"
 
 using namespace bfsi;
 using namespace bfsi::mesh;
@@ -132,6 +134,33 @@ void BM_Remap(benchmark::State& state) {
   state.counters["overlaps"] = double(overlap.source.size());
 }
 
+/// One re-meshing of the flap mesh inside its boundary (Gmsh, sizes from the mesh), then the second-order
+/// conservative transfer of 5 variables onto it (limited gradients, overlaps, remap).
+void BM_Remesh(benchmark::State& state) {
+  const Mesh& source = flap_mesh();
+  const std::vector<double> values(5 * std::size_t(source.n_cells()), 1.0);
+  Index cells = 0;
+  for (auto _ : state) {
+    const Mesh target(remesh(source));
+    const CellOverlap overlap = intersect_meshes(source, target);
+    const std::vector<Vector3> g = limited_gradients(source, values, 5);
+    std::vector<double> out = remap_conservative(source, target, overlap, values, 5, g);
+    benchmark::DoNotOptimize(out.data());
+    cells = target.n_cells();
+  }
+  state.counters["source"] = source.n_cells();
+  state.counters["target"] = cells;
+}
+
+void BM_RemeshOnly(benchmark::State& state) {
+  const Mesh& source = flap_mesh();
+  for (auto _ : state) {
+    MeshData data = remesh(source);
+    benchmark::DoNotOptimize(data.nodes.data());
+  }
+  state.counters["source"] = source.n_cells();
+}
+
 }  // namespace
 
 BENCHMARK(BM_RbfDeform)->Arg(0)->Arg(2)->Arg(3)->Arg(4)->Unit(benchmark::kMillisecond);
@@ -140,4 +169,6 @@ BENCHMARK(BM_MotionQuality)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RigidMotion)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SetNodes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Remap)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Remesh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RemeshOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

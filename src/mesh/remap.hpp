@@ -37,4 +37,17 @@ std::vector<double> remap_conservative(const Mesh& source, const Mesh& target, c
                                        std::span<const double> values, int n_vars,
                                        std::span<const Vector3> gradients = {});
 
+/// Least-squares gradients of cell values (n_vars blocks of n_cells, as remap_conservative takes them)
+/// from the face neighbours (weights 1/|d|^2), limited by Barth-Jespersen at the cell's corners: the
+/// linear reconstruction stays inside the range of the cell and its face neighbours everywhere in the
+/// cell, so that a remap with them makes no new extrema (density and energy stay positive). A cell
+/// with fewer than two independent neighbours gets a zero gradient. 2D meshes.
+std::vector<Vector3> limited_gradients(const Mesh& mesh, std::span<const double> values, int n_vars);
+
+/// The piecewise-linear map that takes `mesh` (its nodes now) to the node positions `image`, at
+/// `points`: each point's barycentric coordinates in the triangle of the mesh that holds it (a
+/// quadrilateral split as intersect_meshes splits it) applied to that triangle's image. Throws
+/// core::RuntimeError for a point outside the mesh. 2D meshes.
+std::vector<Vector3> map_points(const Mesh& mesh, std::span<const Vector3> image, std::span<const Vector3> points);
+
 }  // namespace bfsi::mesh

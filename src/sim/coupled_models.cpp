@@ -6,6 +6,8 @@
 #include "core/progress.hpp"
 #include "coupling/coupling_schema.hpp"
 #include "fluid/fluid_schema.hpp"
+#include "fluid/fv/fv_fluid_model.hpp"
+#include "io/files.hpp"
 #include "sim/scenario.hpp"
 #include "structure/strip_case.hpp"
 
@@ -50,6 +52,36 @@ long CoupledModels::advance(double dt, long n_steps, const std::function<void(lo
   }
   progress.finish();
   return steps_done;
+}
+
+std::size_t CoupledModels::remesh_count() const {
+  const auto* fv = dynamic_cast<const fluid::fv::FvFluidModel*>(fluid_model.get());
+  return fv != nullptr ? fv->remeshings().size() : 0;
+}
+
+nlohmann::json CoupledModels::write_remeshings(const io::RunFolder& folder) const {
+  const auto* fv = dynamic_cast<const fluid::fv::FvFluidModel*>(fluid_model.get());
+  if (fv == nullptr) return nullptr;
+  const auto& records = fv->remeshings();
+  double seconds = 0.0, mass = 0.0, momentum = 0.0, energy = 0.0;
+  int bdf1 = 0;
+  if (!records.empty()) {
+    io::CsvWriter csv(folder.file("remesh.csv"), {"step", "t", "cells_before", "cells_after", "min_volume_ratio",
+                                                  "min_scaled_jacobian", "min_scaled_jacobian_after", "mass_error",
+                                                  "momentum_error", "energy_error", "kept_history", "seconds"});
+    for (const fluid::fv::RemeshRecord& r : records) {
+      csv.row({double(r.step), r.time, double(r.transfer.cells_before), double(r.transfer.cells_after),
+               r.min_volume_ratio, r.min_scaled_jacobian, r.min_scaled_jacobian_after, r.transfer.mass_error,
+               r.transfer.momentum_error, r.transfer.energy_error, r.transfer.kept_history ? 1.0 : 0.0, r.seconds});
+      seconds += r.seconds;
+      mass = std::max(mass, r.transfer.mass_error);
+      momentum = std::max(momentum, r.transfer.momentum_error);
+      energy = std::max(energy, r.transfer.energy_error);
+      if (!r.transfer.kept_history) ++bdf1;
+    }
+  }
+  return {{"count", records.size()},        {"seconds", seconds},         {"max_mass_error", mass},
+          {"max_momentum_error", momentum}, {"max_energy_error", energy}, {"bdf1_restarts", bdf1}};
 }
 
 }  // namespace bfsi::sim

@@ -11,6 +11,7 @@
 #include "coupling/coupling_scheme.hpp"
 #include "coupling/flying_body_participant.hpp"
 #include "fluid/fluid_model.hpp"
+#include "io/run_folder.hpp"
 #include "io/schema.hpp"
 #include "sim/fluid_participant.hpp"
 #include "structure/strip_model.hpp"
@@ -45,6 +46,12 @@ struct CoupledModels {
   /// stops after a whole step on SIGINT / SIGTERM. Returns the steps done.
   long advance(double dt, long n_steps, const std::function<void(long, int)>& record,
                const std::function<std::string(int)>& status, const std::string& name);
+
+  /// The finite-volume fluid's re-meshings: remesh.csv in `folder` (one line each) and their totals
+  /// for the summary (count, wall time, worst conservation errors); nothing for other fluids.
+  nlohmann::json write_remeshings(const io::RunFolder& folder) const;
+  /// Re-meshings so far (0 for other fluids).
+  std::size_t remesh_count() const;
 
   Strips strips;  ///< widths and stations; the models move into `flying`
   body::FlyingBody flying;

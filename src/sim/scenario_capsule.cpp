@@ -143,6 +143,7 @@ nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) 
       {"mean_c_m_total", means.c_m_total / w},
       {"strip_tip_amplitude_m", max_tip},
       {"coupling", scheme.totals()},
+      {"remeshing", models.write_remeshings(folder)},
       {"steps", steps_done},
   };
   log->info(

@@ -91,7 +91,7 @@ nlohmann::json run_fsi(const io::Case& config, const io::RunFolder& folder) {
   io::CsvWriter history(folder.file("history.csv"),
                         {"t", "tip_dx", "tip_dy", "body_drag", "body_lift", "plate_drag", "plate_lift", "drag", "lift",
                          "root_force_x", "root_force_y", "root_moment", "coupling_iterations", "inner_iterations",
-                         "rbf_centres", "min_volume_ratio", "min_scaled_jacobian"});
+                         "rbf_centres", "min_volume_ratio", "min_scaled_jacobian", "remeshes"});
   io::CsvWriter shapes(folder.file("strip_shapes.csv"), {"t", "station", "x", "y"});
   std::vector<double> times, tip_dx, tip_dy, drag, lift, plate_lift;
   long snapshot_next = 0;
@@ -126,7 +126,8 @@ nlohmann::json run_fsi(const io::Case& config, const io::RunFolder& folder) {
                    static_cast<double>(fv != nullptr ? fv->inner_iterations() : 0),
                    static_cast<double>(fv != nullptr ? fv->rbf_report().n_centres : 0),
                    fv != nullptr ? fv->motion_quality().min_volume_ratio : 1.0,
-                   fv != nullptr ? fv->motion_quality().min_scaled_jacobian : 1.0});
+                   fv != nullptr ? fv->motion_quality().min_scaled_jacobian : 1.0,
+                   static_cast<double>(models.remesh_count())});
     }
     if (n_snapshots > 0 && step >= snapshot_next) {
       for (std::size_t i = 0; i < points.size(); ++i) {
@@ -163,6 +164,7 @@ nlohmann::json run_fsi(const io::Case& config, const io::RunFolder& folder) {
       {"tip_dy_max_abs", oscillation.max_abs},
       {"tip_dy_amplitude_mean", oscillation.amplitude},
       {"coupling", scheme.totals()},
+      {"remeshing", models.write_remeshings(folder)},
       {"steps", steps_done},
   };
 }

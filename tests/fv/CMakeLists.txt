@@ -12,7 +12,7 @@ bfsi_add_test(test_fv_mms_open
   LABELS open)
 target_compile_definitions(test_fv_mms_open PRIVATE BFSI_OPEN_TARGETS=1)
 bfsi_add_test(test_fv_ale
-  SOURCES test_ale.cpp test_fv_fluid_model.cpp test_plate_interface.cpp
+  SOURCES test_ale.cpp test_fv_fluid_model.cpp test_plate_interface.cpp test_transfer.cpp
   DEPS bfsi_fluid
   LABELS verification)
 bfsi_add_test(test_fv_naca_short

@@ -20,10 +20,11 @@ const std::vector<std::string> kCoarse = {"fluid.fv.threads=1",
                                           "fluid.fv.time.first_order_iterations=40",
                                           "fluid.fv.time.inner_iterations=6"};
 
-std::unique_ptr<FvFluidModel> flap_model() {
+std::unique_ptr<FvFluidModel> flap_model(const std::vector<std::string>& more = {}) {
   const io::Schema schema = sim::case_schema();
   std::vector<std::string> o = kCoarse;
   o.push_back("fluid.fv.coupling.warm_start=false");  // repetitions bitwise equal
+  o.insert(o.end(), more.begin(), more.end());
   const io::Case config = schema.load_file(std::string(BFSI_SOURCE_DIR) + "/cases/fsi/flap_square.toml", o);
   return fv_fluid_model_from_case(config, 1);
 }
@@ -89,6 +90,51 @@ TEST(FvStripCoupling, StripLoadsCarryThePlatesForceAndTheMeshFollowsTheStrip) {
     EXPECT_EQ(again.strips[0][i].y(), l1.strips[0][i].y());
   }
   EXPECT_EQ(again.body_force.x(), l1.body_force.x());
+}
+
+TEST(FvStripCoupling, RemeshingBetweenStepsCarriesTheFlowAndTheStripOver) {
+  // The flap bending up over three steps (its tip at 0.3 m/s), the mesh made again before each step
+  // after the first: the
+  // plate keeps its nodes, material coordinates and loads; the flow's totals are conserved; the loads
+  // stay close to those of the same steps without re-meshing.
+  auto kept = flap_model({"fluid.fv.remesh.min_volume_ratio=0", "fluid.fv.remesh.min_jacobian_ratio=0"});
+  auto remeshed = flap_model({"fluid.fv.remesh.every=1"});
+  const BodyState body;
+  for (auto* model : {kept.get(), remeshed.get()}) {
+    model->solve(0.0, 0.0, body, {flap_strip(0.0)});
+    model->accept();
+  }
+  for (int k = 1; k <= 3; ++k) {
+    const std::vector<StripState> bent = {flap_strip(0.0003 * k)};
+    const FluidLoads a = kept->solve(1e-3 * (k - 1), 1e-3, body, bent);
+    const FluidLoads b = remeshed->solve(1e-3 * (k - 1), 1e-3, body, bent);
+    kept->accept();
+    remeshed->accept();
+    EXPECT_TRUE(remeshed->motion_quality().valid());
+    const Vector2 fa = integrated(bent[0], a.strips[0]), fb = integrated(bent[0], b.strips[0]);
+    EXPECT_LT((fb - face_total(*remeshed)).norm(), 1e-12 * fb.norm()) << "step " << k;
+    EXPECT_LT((fb - fa).norm(), 0.05 * fa.norm())
+        << "step " << k << ": plate force " << fa.transpose() << " vs " << fb.transpose();
+    // The square's force is small here (the flow has hardly started): its change is measured against the
+    // plate's, the bulk of the force (the remap moves the pressure level by a fraction of q).
+    EXPECT_LT((b.body_force - a.body_force).norm(), 0.02 * fa.norm()) << "step " << k;
+    // The plate's nodes still sit on the strip's surface: its tip corner at the tip's height.
+    const auto& nodes = remeshed->solver().mesh().nodes();
+    double highest = 0.0;
+    for (const mesh::Index v : remeshed->plates().at(0).nodes())
+      highest = std::max(highest, nodes[static_cast<std::size_t>(v)].y() - 0.06);
+    EXPECT_NEAR(highest, 0.0003 * k + remeshed->plates().at(0).half_thickness(), 3e-5) << "step " << k;
+  }
+  EXPECT_TRUE(kept->remeshings().empty());
+  ASSERT_EQ(remeshed->remeshings().size(), 2u);
+  for (const RemeshRecord& r : remeshed->remeshings()) {
+    EXPECT_EQ(r.reason, "every 1 steps");
+    EXPECT_LT(r.transfer.mass_error, 1e-13);
+    EXPECT_LT(r.transfer.momentum_error, 1e-13);
+    EXPECT_LT(r.transfer.energy_error, 1e-13);
+    EXPECT_TRUE(r.transfer.kept_history);
+    EXPECT_GT(r.min_scaled_jacobian_after, 0.2);
+  }
 }
 
 TEST(FvStripCoupling, WrongNumberOfStripPatchesIsAnInputError) {

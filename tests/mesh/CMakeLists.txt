@@ -22,3 +22,8 @@ bfsi_add_test(test_remap
   SOURCES test_remap.cpp
   DEPS bfsi_mesh
   LABELS unit)
+
+bfsi_add_test(test_remesh
+  SOURCES test_remesh.cpp
+  DEPS bfsi_mesh
+  LABELS unit)

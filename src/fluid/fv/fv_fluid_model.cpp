@@ -6,11 +6,14 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "core/strings.hpp"
 #include "mesh/mesh_case.hpp"
+#include "mesh/remesh.hpp"
 
 namespace bfsi::fluid::fv {
 
@@ -51,6 +54,33 @@ void declare_coupling_schema(io::Schema& schema) {
       .doc(
           "Greedy reduction of the RBF centres: largest error at the boundary nodes over the largest "
           "displacement (0: every boundary node is a centre)");
+
+  schema.section("fluid.fv.remesh",
+                 "fluid.model = \"fv\" with strips: re-meshing between two steps. Gmsh makes the mesh again inside "
+                 "the same boundary with the current cell sizes, and the flow and its time levels are carried over "
+                 "conservatively (docs/fv.md)");
+  schema.add_integer("fluid.fv.remesh.every", 0)
+      .non_negative()
+      .doc("Re-mesh every this many steps (0: only when the quality limits below are crossed)");
+  schema.add_real("fluid.fv.remesh.min_volume_ratio", 0.1)
+      .range(0.0, 1.0)
+      .unit("-")
+      .doc("Re-mesh once a cell's area has shrunk below this fraction of its area on the mesh as made (0: never)");
+  schema.add_real("fluid.fv.remesh.min_jacobian_ratio", 0.5)
+      .range(0.0, 1.0)
+      .unit("-")
+      .doc(
+          "Re-mesh once the smallest corner scaled Jacobian of the moved mesh has fallen below this fraction of "
+          "that of the mesh as made (0: never)");
+  schema.add_integer("fluid.fv.remesh.order", 2)
+      .range(1, 2)
+      .doc("Order of the conservative transfer: 2 (linear in each cell, limited gradients) or 1 (cell averages)");
+  schema.add_real("fluid.fv.remesh.size_factor", 1.0)
+      .positive()
+      .unit("-")
+      .doc(
+          "Cell sizes of the new meshes over those of the mesh as given (their cell count: the given mesh's over "
+          "this squared)");
 }
 
 FvFluidModel::FvFluidModel(mesh::Mesh mesh, Settings settings, CouplingGeometry geometry)
@@ -137,8 +167,13 @@ void FvFluidModel::attach_strips(const BodyState& body, const std::vector<StripS
     for (const PlateInterface& p : plates_) longest = std::max(longest, p.geometry().length);
     geometry_.rbf.support_radius = 3.0 * longest;
   }
+  build_morph();
+}
+
+void FvFluidModel::build_morph() {
   morph_ = std::make_unique<mesh::RbfMeshMotion>(reference_mesh_, geometry_.strip_patches, geometry_.rbf);
   const std::vector<mesh::Index>& moving = morph_->moving_nodes();
+  plate_slots_.clear();
   for (const PlateInterface& p : plates_) {
     std::vector<std::size_t> slots;
     for (const mesh::Index v : p.nodes()) {
@@ -221,9 +256,67 @@ FluidLoads FvFluidModel::loads(const BodyState& body, const std::vector<StripSta
   return out;
 }
 
+std::string FvFluidModel::remesh_reason() const {
+  const RemeshPolicy& policy = geometry_.remesh;
+  if (plates_.empty() || !policy.enabled()) return {};
+  if (policy.every > 0 && steps_since_remesh_ >= policy.every) return fmt::format("every {} steps", policy.every);
+  if (quality_.n_cells == 0) return {};
+  if (quality_.min_volume_ratio < policy.min_volume_ratio) {
+    return fmt::format("a cell's area ratio {:.3g} < {}", quality_.min_volume_ratio,
+                       core::format_number(policy.min_volume_ratio));
+  }
+  if (quality_.min_scaled_jacobian < policy.min_jacobian_ratio * quality_.min_scaled_jacobian_reference) {
+    return fmt::format("scaled Jacobian {:.3g} < {} x {:.3g}", quality_.min_scaled_jacobian,
+                       core::format_number(policy.min_jacobian_ratio), quality_.min_scaled_jacobian_reference);
+  }
+  return {};
+}
+
+void FvFluidModel::remesh(const std::string& reason) {
+  const auto start = std::chrono::steady_clock::now();
+  const RemeshPolicy& policy = geometry_.remesh;
+  RemeshRecord record;
+  record.step = solver_->physical_steps();
+  record.time = solver_->time();
+  record.reason = reason;
+  record.min_volume_ratio = quality_.min_volume_ratio;
+  record.min_scaled_jacobian = quality_.min_scaled_jacobian;
+  // The new mesh around the geometry as it is now (the mesh frame), with the same boundary nodes.
+  const mesh::Mesh& current = solver_->mesh();
+  // The first mesh's cell count (over size_factor^2) is the target of every re-meshing of the run.
+  if (initial_cells_ == 0) initial_cells_ = current.n_cells();
+  const double target = initial_cells_ / (policy.size_factor * policy.size_factor);
+  mesh::Mesh fresh(mesh::remesh(current, {.size_factor = policy.size_factor, .target_cells = target}));
+  const std::vector<mesh::Index> new_of_old = mesh::match_nodes(current, fresh);
+  std::unique_ptr<Solver> next = transfer_solution(*solver_, fresh, policy.order, &record.transfer);
+  // The new reference mesh: the new mesh seen from the body at rest (its strips as they are bent now),
+  // the inverse of pose()'s rigid motion.
+  const Vector3 shift(-last_body_.cg_position.x(), last_body_.cg_position.y(), 0.0);
+  const mesh::RigidMotion back = mesh::RigidMotion::planar(geometry_.cg, last_body_.pitch);
+  std::vector<Vector3> nodes = fresh.nodes();
+  for (Vector3& x : nodes) x = back.apply(x - shift);
+  fresh.set_nodes(std::move(nodes));
+  for (PlateInterface& p : plates_) p = p.rebased(fresh, new_of_old);
+  reference_mesh_ = std::move(fresh);
+  build_morph();
+  solver_ = std::move(next);
+  quality_ = mesh::assess_motion(reference_mesh_, reference_mesh_.nodes());
+  record.min_scaled_jacobian_after = quality_.min_scaled_jacobian;
+  steps_since_remesh_ = 0;
+  record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  core::logger("fv")->info(
+      "re-meshed at t = {:.6g} ({}): {} -> {} cells in {:.3f} s, conservation errors mass {:.1e}, momentum {:.1e}, "
+      "energy {:.1e}{}",
+      record.time, reason, record.transfer.cells_before, record.transfer.cells_after, record.seconds,
+      record.transfer.mass_error, record.transfer.momentum_error, record.transfer.energy_error,
+      record.transfer.kept_history ? "" : "; the next step is BDF1");
+  remeshings_.push_back(std::move(record));
+}
+
 FluidLoads FvFluidModel::solve(double /*time*/, double dt, const BodyState& body,
                                const std::vector<StripState>& strips) {
   attach_strips(body, strips);
+  last_body_ = body;
   if (dt <= 0.0) {
     // The initial flow: steady at the body's initial pose. The mesh is placed there by a first "step"
     // that is then forgotten (set_state resets the time levels and the motion).
@@ -253,6 +346,8 @@ FluidLoads FvFluidModel::solve(double /*time*/, double dt, const BodyState& body
     }
     solver_->restore_step(accepted_);
   } else {
+    const std::string reason = remesh_reason();
+    if (!reason.empty()) remesh(reason);
     accepted_ = solver_->save_step();
     step_reference_ = 0.0;
   }
@@ -263,6 +358,7 @@ FluidLoads FvFluidModel::solve(double /*time*/, double dt, const BodyState& body
 }
 
 void FvFluidModel::accept() {
+  if (trial_) ++steps_since_remesh_;
   trial_ = false;
 }
 
@@ -286,6 +382,11 @@ std::unique_ptr<FvFluidModel> fv_fluid_model_from_case(const io::Case& config, s
   g.warm_start = config.boolean("fluid.fv.coupling.warm_start");
   g.rbf.support_radius = config.real("fluid.fv.coupling.rbf_support_radius");
   g.rbf.greedy_tolerance = config.real("fluid.fv.coupling.rbf_greedy_tolerance");
+  g.remesh.every = static_cast<int>(config.integer("fluid.fv.remesh.every"));
+  g.remesh.min_volume_ratio = config.real("fluid.fv.remesh.min_volume_ratio");
+  g.remesh.min_jacobian_ratio = config.real("fluid.fv.remesh.min_jacobian_ratio");
+  g.remesh.order = static_cast<int>(config.integer("fluid.fv.remesh.order"));
+  g.remesh.size_factor = config.real("fluid.fv.remesh.size_factor");
   return std::make_unique<FvFluidModel>(mesh::Mesh(mesh::mesh_data_from_case(config)), settings_from_case(config),
                                         std::move(g));
 }

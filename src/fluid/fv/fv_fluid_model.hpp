@@ -12,11 +12,38 @@
 #include "fluid/fluid_model.hpp"
 #include "fluid/fv/plate_interface.hpp"
 #include "fluid/fv/solver.hpp"
+#include "fluid/fv/transfer.hpp"
 #include "io/schema.hpp"
 #include "mesh/motion_quality.hpp"
 #include "mesh/rbf_deformation.hpp"
 
 namespace bfsi::fluid::fv {
+
+/// When the mesh around the strips is made again (mesh::remesh) and the flow carried over onto it
+/// (transfer_solution), between two physical steps: every `every` steps, or once the mesh's motion
+/// has degraded a cell past a threshold (the quality of the accepted step's motion against the mesh
+/// as it was last made).
+struct RemeshPolicy {
+  int every = 0;                  ///< steps between re-meshings (0: not by count)
+  double min_volume_ratio = 0.1;  ///< re-mesh when a cell has shrunk below this fraction (0: never)
+  /// Re-mesh when the smallest corner scaled Jacobian has fallen below this fraction of the mesh's own
+  /// as it was made (0: never).
+  double min_jacobian_ratio = 0.5;
+  int order = 2;             ///< of the transfer: 2 with limited gradients, 1 cell averages
+  double size_factor = 1.0;  ///< the new meshes' cell sizes over those of the mesh as given
+  bool enabled() const { return every > 0 || min_volume_ratio > 0.0 || min_jacobian_ratio > 0.0; }
+};
+
+/// One re-meshing: when, why, what it gave and what it cost.
+struct RemeshRecord {
+  int step = 0;  ///< the physical steps done before it
+  double time = 0.0;
+  std::string reason;
+  double min_volume_ratio = 0.0, min_scaled_jacobian = 0.0;  ///< of the motion that triggered it
+  double min_scaled_jacobian_after = 0.0;                    ///< of the new mesh
+  TransferReport transfer;
+  double seconds = 0.0;  ///< wall time of the mesh generation and the transfer
+};
 
 /// What the coupling needs besides the solver's settings.
 struct CouplingGeometry {
@@ -34,9 +61,11 @@ struct CouplingGeometry {
   /// iterations. Off (the default): every repetition reproduces the first bitwise, and the fluid is the
   /// same function of the interface data in every iteration, which the quasi-Newton coupling assumes.
   bool warm_start = false;
+  /// Re-meshing (2D meshes with strips; never without strips, whose motion is rigid).
+  RemeshPolicy remesh{};
 };
 
-/// Declares [fluid.fv.coupling].
+/// Declares [fluid.fv.coupling] and [fluid.fv.remesh].
 void declare_coupling_schema(io::Schema& schema);
 
 class FvFluidModel final : public FluidModel {
@@ -67,13 +96,22 @@ class FvFluidModel final : public FluidModel {
   const mesh::RbfFitReport& rbf_report() const { return rbf_report_; }
   /// The plate interfaces, one per strip (empty before the first solve).
   const std::vector<PlateInterface>& plates() const { return plates_; }
+  /// The re-meshings so far, in order.
+  const std::vector<RemeshRecord>& remeshings() const { return remeshings_; }
 
  private:
   void attach_strips(const BodyState& body, const std::vector<StripState>& strips);
+  /// The RBF motion around the plates of the reference mesh, and the plates' places in it.
+  void build_morph();
   std::vector<Vector3> pose(const BodyState& body, const std::vector<StripState>& strips);
   FluidLoads loads(const BodyState& body, const std::vector<StripState>& strips) const;
   /// Mesh-frame coordinates at the body's pose at rest (the reference frame) of inertial points.
   Vector2 to_reference(const BodyState& body, const Vector2& inertial) const;
+  /// Why the mesh should be made again before the next step ("" if not).
+  std::string remesh_reason() const;
+  /// Makes the mesh again around the current geometry, carries the flow over and re-bases the
+  /// mesh motion (the reference mesh, its RBF and the plates) on it.
+  void remesh(const std::string& reason);
 
   mesh::Mesh reference_mesh_;  ///< the mesh at rest: the body at pitch 0, the strips straight
   Settings settings_;
@@ -88,6 +126,10 @@ class FvFluidModel final : public FluidModel {
   bool trial_ = false;           ///< a step was solved since the last accept()
   double step_reference_ = 0.0;  ///< the inner residual of the step's first coupling iteration
   int inner_ = 0;
+  BodyState last_body_{};          ///< the body of the last solve: the mesh's pose now
+  int steps_since_remesh_ = 0;     ///< accepted steps since the mesh was last made
+  mesh::Index initial_cells_ = 0;  ///< of the mesh as given: every re-meshing's target count
+  std::vector<RemeshRecord> remeshings_;
 };
 
 /// The model fluid.model = "fv" describes: the mesh of [mesh], the solver of [fluid.fv], the

@@ -86,6 +86,43 @@ PlateInterface::PlateInterface(const mesh::Mesh& reference, PlateGeometry geomet
   }
 }
 
+PlateInterface PlateInterface::rebased(const mesh::Mesh& mesh, std::span<const mesh::Index> new_of_old) const {
+  PlateInterface out = *this;
+  std::vector<std::pair<mesh::Index, std::size_t>> order;  // new node, its place in the old lists
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const auto old = static_cast<std::size_t>(nodes_[i]);
+    BFSI_REQUIRE(old < new_of_old.size() && new_of_old[old] >= 0,
+                 core::LogicError(fmt::format("PlateInterface: node {} of patch '{}' is not in the new mesh", nodes_[i],
+                                              geometry_.patch)));
+    order.emplace_back(new_of_old[old], i);
+  }
+  std::sort(order.begin(), order.end());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    out.nodes_[i] = order[i].first;
+    out.node_s_[i] = node_s_[order[i].second];
+    out.node_n_[i] = node_n_[order[i].second];
+  }
+  BFSI_REQUIRE(
+      mesh::patch_nodes(mesh, {geometry_.patch}) == out.nodes_,
+      core::LogicError(fmt::format("PlateInterface: patch '{}' has other nodes in the new mesh", geometry_.patch)));
+  const mesh::Patch& patch = mesh.patch(geometry_.patch);
+  out.face_s_.clear();
+  out.face_n_.clear();
+  for (mesh::Index k = 0; k < patch.n_faces; ++k) {
+    double s = 0.0, n = 0.0;
+    const auto nodes = mesh.face_nodes(patch.first_face + k);
+    for (const mesh::Index v : nodes) {
+      const auto i =
+          static_cast<std::size_t>(std::lower_bound(out.nodes_.begin(), out.nodes_.end(), v) - out.nodes_.begin());
+      s += out.node_s_[i];
+      n += out.node_n_[i];
+    }
+    out.face_s_.push_back(std::clamp(s / double(nodes.size()), 0.0, geometry_.length));
+    out.face_n_.push_back(n / double(nodes.size()));
+  }
+  return out;
+}
+
 std::vector<Vector3> PlateInterface::positions(std::span<const double> stations,
                                                std::span<const Vector2> points) const {
   check_stations(stations, points.size());

@@ -35,6 +35,12 @@ class PlateInterface {
   /// direction that does not match the mesh).
   PlateInterface(const mesh::Mesh& reference, PlateGeometry geometry);
 
+  /// The same plate on a new mesh whose patch has the same nodes (re-meshing): `new_of_old` gives the
+  /// new index of each node of the mesh this interface was made for. The nodes keep their material
+  /// coordinates, each face takes the mean of its nodes' (exact for the straight plate the constructor
+  /// projects on). Throws core::LogicError if the new patch's nodes are not the old ones.
+  PlateInterface rebased(const mesh::Mesh& mesh, std::span<const mesh::Index> new_of_old) const;
+
   const PlateGeometry& geometry() const { return geometry_; }
   /// The patch's nodes (sorted), the order of positions().
   const std::vector<mesh::Index>& nodes() const { return nodes_; }

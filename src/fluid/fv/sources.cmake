@@ -21,6 +21,7 @@ list(APPEND BFSI_FLUID_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/exact_riemann.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ale.cpp
   ${CMAKE_CURRENT_LIST_DIR}/fv_fluid_model.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/transfer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plate_interface.cpp
   ${CMAKE_CURRENT_LIST_DIR}/wall_distance.cpp
   ${CMAKE_CURRENT_LIST_DIR}/turbulence.cpp
