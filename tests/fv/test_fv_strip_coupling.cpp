@@ -3,10 +3,13 @@
 // surface, every cell valid), and a repeated coupling iteration reproduces the first bitwise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/error.hpp"
 #include "fluid/fv/fv_fluid_model.hpp"
+#include "mesh/rbf_deformation.hpp"
 #include "sim/case_schema.hpp"
 
 namespace bfsi::fluid::fv {
@@ -134,6 +137,68 @@ TEST(FvStripCoupling, RemeshingBetweenStepsCarriesTheFlowAndTheStripOver) {
     EXPECT_LT(r.transfer.energy_error, 1e-13);
     EXPECT_TRUE(r.transfer.kept_history);
     EXPECT_GT(r.min_scaled_jacobian_after, 0.2);
+  }
+}
+
+/// The capsule's straight strip at pitch `pitch` in the coupling's frame: root at the base, 0.4 m aft of
+/// the CG, along the body's axis.
+StripState capsule_strip(double pitch) {
+  StripState s;
+  s.width = 0.02;
+  const Vector2 aft(-std::cos(pitch), -std::sin(pitch));
+  for (int i = 0; i <= 10; ++i) {
+    const double x = 0.045 * i;
+    s.stations.push_back(x);
+    s.positions.push_back((0.4 + x) * aft);
+    s.velocities.push_back(Vector2::Zero());
+  }
+  return s;
+}
+
+/// The positions of a patch's nodes, sorted (meshes with other node numbers compare).
+std::vector<std::array<double, 2>> patch_positions(const mesh::Mesh& m, const std::string& patch) {
+  std::vector<std::array<double, 2>> out;
+  for (const mesh::Index v : mesh::patch_nodes(m, {patch})) {
+    out.push_back({m.nodes()[std::size_t(v)].x(), m.nodes()[std::size_t(v)].y()});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(FvStripCoupling, RemeshingAPitchingBodyKeepsItsWallsWhereTheBodyIs) {
+  // The capsule pitching with its strip: re-meshed at the pose of the last step, the new reference mesh
+  // must be the new mesh seen from the body at rest, so that the next pose puts the body's and the
+  // strip's walls exactly where the model without re-meshing puts them.
+  const io::Schema schema = sim::case_schema();
+  const std::vector<std::string> coarse = {
+      "fluid.fv.threads=1",          "mesh.capsule_strip.body_size=0.02", "mesh.capsule_strip.plate_size=0.008",
+      "mesh.capsule_strip.size=1.0", "fluid.fv.time.max_iterations=30",   "fluid.fv.time.inner_iterations=3"};
+  const std::string file = std::string(BFSI_SOURCE_DIR) + "/cases/capsule/with_strip_fv.toml";
+  std::vector<std::string> a = coarse, b = coarse;
+  a.push_back("fluid.fv.remesh.min_jacobian_ratio=0");
+  b.push_back("fluid.fv.remesh.every=1");
+  auto kept = fv_fluid_model_from_case(schema.load_file(file, a), 1);
+  auto remeshed = fv_fluid_model_from_case(schema.load_file(file, b), 1);
+  const double pitch[] = {0.10, 0.12, 0.15};
+  for (int k = 0; k < 3; ++k) {
+    BodyState body;
+    body.pitch = pitch[k];
+    body.cg_position = Vector2(1e-3 * k, -2e-3 * k);
+    for (auto* model : {kept.get(), remeshed.get()}) {
+      model->solve(1e-3 * std::max(0, k - 1), k == 0 ? 0.0 : 1e-3, body, {capsule_strip(pitch[k])});
+      model->accept();
+    }
+  }
+  ASSERT_EQ(remeshed->remeshings().size(), 1u);
+  for (const char* patch : {"body", "strip"}) {
+    const auto x = patch_positions(kept->solver().mesh(), patch);
+    const auto y = patch_positions(remeshed->solver().mesh(), patch);
+    ASSERT_EQ(x.size(), y.size()) << patch;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      worst = std::max({worst, std::abs(x[i][0] - y[i][0]), std::abs(x[i][1] - y[i][1])});
+    }
+    EXPECT_LT(worst, 1e-12) << patch;
   }
 }
 

@@ -316,7 +316,6 @@ void FvFluidModel::remesh(const std::string& reason) {
 FluidLoads FvFluidModel::solve(double /*time*/, double dt, const BodyState& body,
                                const std::vector<StripState>& strips) {
   attach_strips(body, strips);
-  last_body_ = body;
   if (dt <= 0.0) {
     // The initial flow: steady at the body's initial pose. The mesh is placed there by a first "step"
     // that is then forgotten (set_state resets the time levels and the motion).
@@ -335,6 +334,7 @@ FluidLoads FvFluidModel::solve(double /*time*/, double dt, const BodyState& body
     inner_ = r.iterations;
     accepted_ = solver_->save_step();
     trial_ = false;
+    last_body_ = body;
     return loads(body, strips);
   }
   std::vector<double> last;
@@ -347,13 +347,14 @@ FluidLoads FvFluidModel::solve(double /*time*/, double dt, const BodyState& body
     solver_->restore_step(accepted_);
   } else {
     const std::string reason = remesh_reason();
-    if (!reason.empty()) remesh(reason);
+    if (!reason.empty()) remesh(reason);  // around the mesh as it is now, at the pose of last_body_
     accepted_ = solver_->save_step();
     step_reference_ = 0.0;
   }
   if (geometry_.warm_start) warm.reference = &step_reference_;
   trial_ = true;
   inner_ = solver_->step_dual_time(dt, pose(body, strips), warm);
+  last_body_ = body;
   return loads(body, strips);
 }
 

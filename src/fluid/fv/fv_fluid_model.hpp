@@ -126,7 +126,7 @@ class FvFluidModel final : public FluidModel {
   bool trial_ = false;           ///< a step was solved since the last accept()
   double step_reference_ = 0.0;  ///< the inner residual of the step's first coupling iteration
   int inner_ = 0;
-  BodyState last_body_{};          ///< the body of the last solve: the mesh's pose now
+  BodyState last_body_{};          ///< the body of the last solve: the pose of the mesh as it is now
   int steps_since_remesh_ = 0;     ///< accepted steps since the mesh was last made
   mesh::Index initial_cells_ = 0;  ///< of the mesh as given: every re-meshing's target count
   std::vector<RemeshRecord> remeshings_;
