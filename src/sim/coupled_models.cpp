@@ -3,6 +3,7 @@
 
 #include "body/body_schema.hpp"
 #include "core/interrupt.hpp"
+#include "core/log.hpp"
 #include "core/progress.hpp"
 #include "coupling/coupling_schema.hpp"
 #include "fluid/fluid_schema.hpp"
@@ -80,8 +81,15 @@ nlohmann::json CoupledModels::write_remeshings(const io::RunFolder& folder) cons
       if (!r.transfer.kept_history) ++bdf1;
     }
   }
-  return {{"count", records.size()},        {"seconds", seconds},         {"max_mass_error", mass},
-          {"max_momentum_error", momentum}, {"max_energy_error", energy}, {"bdf1_restarts", bdf1}};
+  if (!records.empty()) {
+    core::logger("fv")->info("{} re-meshings in {:.2f} s in all (remesh.csv)", records.size(), seconds);
+  }
+  // The wall time stays out of the responses (results, compared across runs): remesh.csv has it.
+  return {{"count", records.size()},
+          {"max_mass_error", mass},
+          {"max_momentum_error", momentum},
+          {"max_energy_error", energy},
+          {"bdf1_restarts", bdf1}};
 }
 
 }  // namespace bfsi::sim

@@ -48,7 +48,8 @@ struct CoupledModels {
                const std::function<std::string(int)>& status, const std::string& name);
 
   /// The finite-volume fluid's re-meshings: remesh.csv in `folder` (one line each) and their totals
-  /// for the summary (count, wall time, worst conservation errors); nothing for other fluids.
+  /// for the summary (count, worst conservation errors, BDF1 restarts; the wall time is in the csv and
+  /// the log); nothing for other fluids.
   nlohmann::json write_remeshings(const io::RunFolder& folder) const;
   /// Re-meshings so far (0 for other fluids).
   std::size_t remesh_count() const;
