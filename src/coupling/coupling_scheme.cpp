@@ -14,10 +14,14 @@ namespace bfsi::coupling {
 
 std::string to_string(SchemeKind kind) {
   switch (kind) {
-    case SchemeKind::explicit_serial: return "explicit-serial";
-    case SchemeKind::explicit_parallel: return "explicit-parallel";
-    case SchemeKind::implicit_serial: return "implicit-serial";
-    case SchemeKind::implicit_parallel: return "implicit-parallel";
+    case SchemeKind::explicit_serial:
+      return "explicit-serial";
+    case SchemeKind::explicit_parallel:
+      return "explicit-parallel";
+    case SchemeKind::implicit_serial:
+      return "implicit-serial";
+    case SchemeKind::implicit_parallel:
+      return "implicit-parallel";
   }
   return "?";
 }
@@ -28,16 +32,22 @@ SchemeKind parse_scheme(const std::string& text) {
     if (to_string(kind) == text) return kind;
   }
   throw core::InputError(fmt::format(
-      "coupling scheme '{}': expected one of explicit-serial, explicit-parallel, implicit-serial, implicit-parallel", text));
+      "coupling scheme '{}': expected one of explicit-serial, explicit-parallel, implicit-serial, implicit-parallel",
+      text));
 }
 
-bool is_implicit(SchemeKind kind) { return kind == SchemeKind::implicit_serial || kind == SchemeKind::implicit_parallel; }
+bool is_implicit(SchemeKind kind) {
+  return kind == SchemeKind::implicit_serial || kind == SchemeKind::implicit_parallel;
+}
 
 std::string to_string(MeasureKind kind) {
   switch (kind) {
-    case MeasureKind::absolute: return "absolute";
-    case MeasureKind::relative: return "relative";
-    case MeasureKind::residual_relative: return "residual-relative";
+    case MeasureKind::absolute:
+      return "absolute";
+    case MeasureKind::relative:
+      return "relative";
+    case MeasureKind::residual_relative:
+      return "residual-relative";
   }
   return "?";
 }
@@ -50,7 +60,9 @@ MeasureKind parse_measure(const std::string& text) {
       fmt::format("convergence measure '{}': expected one of absolute, relative, residual-relative", text));
 }
 
-std::string to_string(OnNonConvergence action) { return action == OnNonConvergence::stop ? "stop" : "warn"; }
+std::string to_string(OnNonConvergence action) {
+  return action == OnNonConvergence::stop ? "stop" : "warn";
+}
 
 OnNonConvergence parse_on_nonconvergence(const std::string& text) {
   if (text == "stop") return OnNonConvergence::stop;
@@ -119,12 +131,13 @@ void CouplingScheme::initialize(double t0) {
     const bool of_second = second_data_.count(name) > 0;
     const bool of_first = first_data_.count(name) > 0;
     BFSI_REQUIRE(of_second || (parallel && of_first),
-                 core::InputError(fmt::format("coupling.accelerated: '{}' is not a datum of {}", name,
-                                              parallel ? "either participant" : "the second participant (" +
-                                                                                    second_.name() + ")")));
+                 core::InputError(
+                     fmt::format("coupling.accelerated: '{}' is not a datum of {}", name,
+                                 parallel ? "either participant" : "the second participant (" + second_.name() + ")")));
   }
   if (settings_.convergence.empty()) {
-    for (const auto& name : accelerated_) settings_.convergence.push_back(ConvergenceMeasure{name, settings_.default_measure, settings_.default_limit});
+    for (const auto& name : accelerated_)
+      settings_.convergence.push_back(ConvergenceMeasure{name, settings_.default_measure, settings_.default_limit});
   }
   for (const auto& measure : settings_.convergence) {
     const auto names = [&] {
@@ -185,8 +198,9 @@ StepReport CouplingScheme::advance(double dt) {
     const DataMap output = merge(first_out, second_out);
     for (const auto& [name, value] : output) {
       if (!value.allFinite()) {
-        throw core::RuntimeError(fmt::format("coupling diverged at step {}, t = {} s, iteration {}: datum '{}' is not finite",
-                                             report.step, core::format_number(t1), iteration + 1, name));
+        throw core::RuntimeError(
+            fmt::format("coupling diverged at step {}, t = {} s, iteration {}: datum '{}' is not finite", report.step,
+                        core::format_number(t1), iteration + 1, name));
       }
     }
     if (!is_implicit(settings_.scheme)) break;
@@ -224,8 +238,9 @@ StepReport CouplingScheme::advance(double dt) {
     // Acceleration on the scaled, concatenated accelerated data: x_{k+1} from x_k and G(x_k).
     if (iteration == 0) {
       for (std::size_t d = 0; d < accelerated_.size(); ++d) {
-        const double size = output.at(accelerated_[d]).norm() / std::sqrt(static_cast<double>(
-                                                                std::max<Eigen::Index>(output.at(accelerated_[d]).size(), 1)));
+        const double size =
+            output.at(accelerated_[d]).norm() /
+            std::sqrt(static_cast<double>(std::max<Eigen::Index>(output.at(accelerated_[d]).size(), 1)));
         scale[d] = size > 0.0 ? size : 1.0;  // a zero state keeps unit scaling (safe start)
       }
     }
@@ -254,14 +269,26 @@ StepReport CouplingScheme::advance(double dt) {
   report.iterations = iteration + 1;
   if (is_implicit(settings_.scheme) && !report.converged) {
     ++not_converged_;
+    // Name the measure farthest above its limit (the first one may be a datum that never moves).
+    std::size_t worst = 0;
+    for (std::size_t m = 1; m < report.residuals.size(); ++m) {
+      if (report.residuals[m] / settings_.convergence[m].limit >
+          report.residuals[worst] / settings_.convergence[worst].limit)
+        worst = m;
+    }
     const std::string message =
-        fmt::format("coupling did not converge at step {}, t = {} s in {} iterations (first measure {} = {:.3e})",
-                    report.step, core::format_number(t1), report.iterations,
-                    settings_.convergence.empty() ? "" : settings_.convergence.front().data,
-                    report.residuals.empty() ? 0.0 : report.residuals.front());
+        report.residuals.empty()
+            ? fmt::format("coupling did not converge at step {}, t = {} s in {} iterations", report.step,
+                          core::format_number(t1), report.iterations)
+            : fmt::format(
+                  "coupling did not converge at step {}, t = {} s in {} iterations ({} = {:.3e} against the "
+                  "limit {})",
+                  report.step, core::format_number(t1), report.iterations, settings_.convergence[worst].data,
+                  report.residuals[worst], core::format_number(settings_.convergence[worst].limit));
     if (settings_.on_nonconvergence == OnNonConvergence::stop) {
-      throw core::RuntimeError(message + "; raise coupling.max_iterations, use acceleration = \"iqn-ils\" or reduce "
-                                         "the time step (coupling.on_nonconvergence = \"warn\" goes on)");
+      throw core::RuntimeError(message +
+                               "; raise coupling.max_iterations, use acceleration = \"iqn-ils\" or reduce "
+                               "the time step (coupling.on_nonconvergence = \"warn\" goes on)");
     }
     log->warn("{}", message);
   }
@@ -293,7 +320,8 @@ nlohmann::json CouplingScheme::totals() const {
   totals["acceleration"] = is_implicit(settings_.scheme) ? to_string(settings_.acceleration.kind) : "none";
   totals["steps"] = n_steps_;
   totals["iterations_total"] = total_iterations_;
-  totals["iterations_mean"] = n_steps_ > 0 ? static_cast<double>(total_iterations_) / static_cast<double>(n_steps_) : 0.0;
+  totals["iterations_mean"] =
+      n_steps_ > 0 ? static_cast<double>(total_iterations_) / static_cast<double>(n_steps_) : 0.0;
   totals["iterations_max"] = most_iterations_;
   totals["steps_not_converged"] = not_converged_;
   return totals;

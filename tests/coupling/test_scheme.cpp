@@ -14,7 +14,7 @@ namespace {
 // Per step: the first writes y = a x + t_{n+1} from the second's x, the second writes x = b y + s_n
 // (s_n its accepted state, s_{n+1} = x); coupled fixed point x = (b t + s) / (1 - a b).
 class First : public Participant {
-public:
+ public:
   explicit First(double a) : a_(a) {}
   std::string name() const override { return "first"; }
   DataMap start() override { return {{"y", Vector::Zero(2)}}; }
@@ -26,13 +26,13 @@ public:
   void accept() override { time_ = trial_; }
   int solves = 0;
 
-private:
+ private:
   double a_;
   double time_ = 0.0, trial_ = 0.0;
 };
 
 class Second : public Participant {
-public:
+ public:
   explicit Second(double b) : b_(b) {}
   std::string name() const override { return "second"; }
   DataMap start() override { return {{"x", state_}}; }
@@ -43,7 +43,7 @@ public:
   void accept() override { state_ = trial_; }
   const Vector& state() const { return state_; }
 
-private:
+ private:
   double b_;
   Vector state_ = Vector::Zero(2);
   Vector trial_ = Vector::Zero(2);
@@ -177,6 +177,27 @@ TEST(CouplingScheme, MinimumIterationsAndStopOrWarn) {
   EXPECT_EQ(at_least.advance(0.1).iterations, 4);
 }
 
+TEST(CouplingScheme, NonConvergenceNamesTheMeasureFarthestAboveItsLimit) {
+  // x is measured loosely (met at once), y tightly: the error must name y, not the first measure.
+  First first(-1.5);
+  Second second(0.8);
+  CouplingSettings settings = strong(AccelerationKind::constant);
+  settings.acceleration.relaxation = 0.05;
+  settings.max_iterations = 3;
+  settings.on_nonconvergence = OnNonConvergence::stop;
+  settings.convergence = {{"x", MeasureKind::absolute, 1e3}, {"y", MeasureKind::absolute, 1e-14}};
+  CouplingScheme scheme(settings, first, second);
+  scheme.initialize();
+  try {
+    scheme.advance(0.1);
+    FAIL() << "no error";
+  } catch (const core::RuntimeError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("(y = "), std::string::npos) << what;
+    EXPECT_NE(what.find("limit 1e-14"), std::string::npos) << what;
+  }
+}
+
 TEST(CouplingScheme, MeasuresPerDatum) {
   First first(-1.5);
   Second second(0.8);
@@ -210,7 +231,7 @@ TEST(CouplingScheme, InputErrorsNameTheFix) {
 }
 
 class Exploding : public First {
-public:
+ public:
   Exploding() : First(1.0) {}
   DataMap solve(double, const DataMap&) override { return {{"y", Vector::Constant(2, NAN)}}; }
 };
