@@ -1,6 +1,8 @@
 // The models of one coupled run, built from a case.
 #include "sim/coupled_models.hpp"
 
+#include <fmt/format.h>
+
 #include "body/body_schema.hpp"
 #include "core/interrupt.hpp"
 #include "core/log.hpp"
@@ -27,7 +29,8 @@ CoupledModels::CoupledModels(const io::Case& config, bool with_strip)
       fluid_model(fluid::make_fluid_model(config, config.real("body.cg_from_nose"), strips.widths.size())),
       solid_side(flying),
       fluid_side(*fluid_model, strips.widths, strips.stations, solid_side.start()),
-      scheme(coupling::settings_from_case(config), fluid_side, solid_side) {}
+      scheme(coupling::settings_from_case(config), fluid_side, solid_side),
+      n_fields_(config.integer("simulation.fields")) {}
 
 CoupledModels::Strips CoupledModels::make_strips(const io::Case& config, bool with_strip) {
   Strips s;
@@ -53,6 +56,14 @@ long CoupledModels::advance(double dt, long n_steps, const std::function<void(lo
   }
   progress.finish();
   return steps_done;
+}
+
+void CoupledModels::write_fields(const io::RunFolder& folder, long step, long n_steps) {
+  const auto* fv = dynamic_cast<const fluid::fv::FvFluidModel*>(fluid_model.get());
+  if (fv == nullptr || n_fields_ <= 0 || (step < next_field_ && step != n_steps)) return;
+  if (!fields_) fields_ = std::make_unique<FieldSeries>(folder.root() / "fields");
+  fields_->add(fv->solver(), fmt::format("flow_{:06d}.vtu", step));
+  while (next_field_ <= step) next_field_ += std::max<long>(1, n_steps / n_fields_);
 }
 
 std::size_t CoupledModels::remesh_count() const {

@@ -13,6 +13,7 @@
 #include "fluid/fluid_model.hpp"
 #include "io/run_folder.hpp"
 #include "io/schema.hpp"
+#include "sim/field_series.hpp"
 #include "sim/fluid_participant.hpp"
 #include "structure/strip_model.hpp"
 
@@ -53,6 +54,10 @@ struct CoupledModels {
   nlohmann::json write_remeshings(const io::RunFolder& folder) const;
   /// Re-meshings so far (0 for other fluids).
   std::size_t remesh_count() const;
+  /// The finite-volume fluid's flow fields at `step` of `n_steps` when due: simulation.fields frames
+  /// evenly over the run, the first at step 0 (the initial flow) and the last at the last step, as
+  /// fields/flow_NNNNNN.vtu with fields/flow.pvd (ParaView); nothing for other fluids or 0 frames.
+  void write_fields(const io::RunFolder& folder, long step, long n_steps);
 
   Strips strips;  ///< widths and stations; the models move into `flying`
   body::FlyingBody flying;
@@ -60,6 +65,11 @@ struct CoupledModels {
   coupling::FlyingBodyParticipant solid_side;
   FluidParticipant fluid_side;
   coupling::CouplingScheme scheme;
+
+ private:
+  long n_fields_ = 0;
+  long next_field_ = 0;
+  std::unique_ptr<FieldSeries> fields_;
 };
 
 }  // namespace bfsi::sim

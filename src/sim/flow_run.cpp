@@ -20,6 +20,7 @@
 #include "fluid/fv/solver.hpp"
 #include "fluid/fv/vtu.hpp"
 #include "io/files.hpp"
+#include "sim/field_series.hpp"
 #include "sim/flow_statistics.hpp"
 
 namespace bfsi::sim {
@@ -86,32 +87,6 @@ void write_wall_table(const fv::Solver& solver, const std::filesystem::path& fil
     }
   }
 }
-
-/// The frames of the field time series, kept in fields/frames.csv so that a continued run extends it.
-class FieldSeries {
- public:
-  explicit FieldSeries(std::filesystem::path folder) : folder_(std::move(folder)) {
-    const std::filesystem::path list = folder_ / "frames.csv";
-    if (std::filesystem::exists(list)) {
-      const io::CsvTable table = io::CsvTable::read(list);
-      const std::vector<double> times = table.numbers("time");
-      const std::size_t file = table.column("file");
-      for (std::size_t r = 0; r < table.n_rows(); ++r) frames_.emplace_back(times[r], table.cell(r, file));
-    }
-  }
-  void add(const fv::Solver& solver, const std::string& name) {
-    solver.write_vtu(folder_ / name);
-    frames_.emplace_back(solver.time(), name);
-    fv::write_pvd(folder_ / "flow.pvd", frames_);
-    std::string text = "time,file\n";
-    for (const auto& [t, file] : frames_) text += fmt::format("{},{}\n", core::format_number(t), file);
-    io::write_atomic(folder_ / "frames.csv", text);
-  }
-
- private:
-  std::filesystem::path folder_;
-  std::vector<std::pair<double, std::string>> frames_;
-};
 
 /// The periodic figures of an unsteady run over fluid.fv.output.analysis_start to its end (0: its
 /// second half), from the run's histories (a continued run's included).

@@ -67,6 +67,7 @@ nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) 
   long snapshot_next = 0;
 
   const auto record = [&](long step, int iterations) {
+    models.write_fields(folder, step, n_steps);
     const auto& state = flying.body().state();
     const fluid::FluidLoads& loads = fluid_side.loads();
     const Vector2 nose(std::cos(state.pitch), std::sin(state.pitch));
@@ -164,6 +165,11 @@ void declare_capsule_schema(io::Schema& schema) {
       .unit("s")
       .doc("Responses (amplitude, frequency, means) from this time on");
   schema.add_integer("simulation.snapshots", 20).range(0, 10000).doc("Strip shapes written to strip_shapes.csv");
+  schema.add_integer("simulation.fields", 10)
+      .range(0, 100000)
+      .doc(
+          "fluid.model = \"fv\": flow-field frames (fields/flow_*.vtu, fields/flow.pvd for ParaView) evenly over "
+          "the run, from the initial flow to the last step; 0: none");
   schema.section("capsule", "The capsule scenario: a body pitching about its CG, with or without a strip.");
   schema.add_bool("capsule.with_strip", true).doc("Clamp the [strip] to the base of the body");
 }

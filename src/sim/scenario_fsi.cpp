@@ -97,6 +97,7 @@ nlohmann::json run_fsi(const io::Case& config, const io::RunFolder& folder) {
   long snapshot_next = 0;
 
   const auto record = [&](long step, int iterations) {
+    models.write_fields(folder, step, n_steps);
     const double t = flying.body().state().time;
     const fluid::FluidLoads& loads = fluid_side.loads();
     const std::vector<Vector2> points = flying.station_positions(0);

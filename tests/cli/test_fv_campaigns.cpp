@@ -1,6 +1,7 @@
 // Studies and DOE campaigns with the finite-volume fluid (fluid.model = "fv"): the shipped FV study and
 // campaign of cases/capsule run through `bfsi study` and `bfsi doe run`, shortened (two coupled steps on
-// a coarse capsule mesh), with every run finished and its responses collected.
+// a coarse capsule mesh), with every run finished and its responses collected; and a coupled run's flow
+// fields and re-meshings as files.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -74,3 +75,27 @@ TEST(FvCampaigns, CampaignRunsTheFiniteVolumeFluid) {
 }
 
 }  // namespace
+
+TEST(FvCampaigns, CoupledRunWritesFlowFieldsAndItsRemeshings) {
+  // The flap, three coupled steps on a coarse mesh, re-meshed before each step after the first: the
+  // flow fields of every step (the initial flow too) in a ParaView collection, the re-meshings listed.
+  const fs::path out = scratch("flap");
+  const auto r = bfsi::testing::run_process(
+      BFSI_EXECUTABLE,
+      "-q run " + std::string(BFSI_SOURCE_DIR) + "/cases/fsi/flap_square.toml --out " + out.string() +
+          " --set fluid.fv.threads=1 --set simulation.end_time=0.006 --set mesh.square_flap.size=0.016"
+          " --set mesh.square_flap.plate_size=0.0012 --set mesh.square_flap.body_size=0.002"
+          " --set fluid.fv.time.max_iterations=40 --set fluid.fv.time.first_order_iterations=40"
+          " --set fluid.fv.time.inner_iterations=5 --set fluid.fv.remesh.every=1",
+      out.parent_path() / "flap.err");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string pvd = slurp(out / "fields" / "flow.pvd");
+  for (int step = 0; step <= 3; ++step) {
+    const std::string name = "flow_00000" + std::to_string(step) + ".vtu";
+    EXPECT_NE(pvd.find(name), std::string::npos) << name;
+    EXPECT_TRUE(fs::exists(out / "fields" / name)) << name;
+  }
+  EXPECT_EQ(lines(out / "remesh.csv"), 1 + 2);
+  const std::string summary = slurp(out / "summary.json");
+  EXPECT_NE(summary.find("\"count\": 2"), std::string::npos) << summary;
+}
