@@ -25,8 +25,12 @@ void run_case(benchmark::State& state, const char* name) {
   state.counters["physical_s"] = config.real("simulation.end_time");
 }
 
-void BM_CapsuleWithStrip2s(benchmark::State& state) { run_case(state, "with_strip.toml"); }
-void BM_CapsuleBodyAlone2s(benchmark::State& state) { run_case(state, "body_alone.toml"); }
+void BM_CapsuleWithStrip2s(benchmark::State& state) {
+  run_case(state, "with_strip.toml");
+}
+void BM_CapsuleBodyAlone2s(benchmark::State& state) {
+  run_case(state, "body_alone.toml");
+}
 
 void BM_QuasiSteadyStripLoads(benchmark::State& state) {
   const io::Case config = sim::case_schema().load_text("[case]\nname = \"b\"\n", "bench");

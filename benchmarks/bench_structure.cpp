@@ -49,7 +49,8 @@ void run_steps(benchmark::State& state, structure::StripModel& strip, double dt)
 }
 
 void BM_ModalStepExact(benchmark::State& state) {
-  auto strip = structure::make_strip_model(flap(structure::StripModelKind::modal, static_cast<int>(state.range(0)), 40));
+  auto strip =
+      structure::make_strip_model(flap(structure::StripModelKind::modal, static_cast<int>(state.range(0)), 40));
   run_steps(state, *strip, 1e-3);
 }
 BENCHMARK(BM_ModalStepExact)->Arg(1)->Arg(4)->Arg(10)->Arg(20);

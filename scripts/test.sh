@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds bfsi (release, warnings as errors), runs the unit and
+# Installs the dependencies, checks the formatting, builds bfsi (release, warnings as errors), runs the unit and
 # verification tests, then one sanitizer pass (debug, AddressSanitizer + UBSan) over the unit tests.
 # Usage: scripts/test.sh [--no-sanitize]
 set -euo pipefail
@@ -7,6 +7,9 @@ cd "$(dirname "$0")/.."
 jobs="${BFSI_JOBS:-$(nproc)}"
 
 bash scripts/install-deps.sh
+
+echo "== formatting (clang-format, .clang-format)"
+git ls-files '*.cpp' '*.hpp' | xargs clang-format --dry-run -Werror
 
 echo "== release build"
 cmake --preset release -DBFSI_BUILD_TESTS=ON -DBFSI_BUILD_BENCHMARKS=ON

@@ -19,9 +19,9 @@ struct BatchJob {
 };
 
 struct BatchResult {
-  bool ok = false;       ///< summary.json says status ok
-  bool skipped = false;  ///< finished before (resumed batch): not run again
-  std::string error;     ///< the run's error line when it failed
+  bool ok = false;         ///< summary.json says status ok
+  bool skipped = false;    ///< finished before (resumed batch): not run again
+  std::string error;       ///< the run's error line when it failed
   nlohmann::json summary;  ///< the run's summary.json (empty if it wrote none)
 };
 

@@ -69,7 +69,8 @@ io::Schema campaign_schema() {
   schema.add_strings("campaign.set", {}).doc("Overrides (key=value) applied to every run");
   schema.add_strings("campaign.responses", {"theta_max_deg"}).min_size(1).doc("summary.json responses analysed");
   schema.add_string("campaign.model", "2fi").doc("Model fitted to each response (linear, 2fi, quadratic, full, terms)");
-  schema.add_bool("campaign.nominal", true).doc("One more run at the centre of the factor ranges, checked against the model");
+  schema.add_bool("campaign.nominal", true)
+      .doc("One more run at the centre of the factor ranges, checked against the model");
   io::Schema factor = doe::factor_schema();
   add_sensitivity_keys(schema, factor);
   factor.add_string("key", "").required().doc("Case key the factor sets (e.g. strip.length)");
@@ -80,8 +81,7 @@ io::Schema campaign_schema() {
   return schema;
 }
 
-int run_campaign(const std::string& file, const std::vector<std::string>& overrides, const std::string& out,
-                 int jobs) {
+int run_campaign(const std::string& file, const std::vector<std::string>& overrides, const std::string& out, int jobs) {
   auto log = core::logger("campaign");
   require_file_kind(file, "campaign", "bfsi doe run");
   const io::Case campaign = campaign_schema().load_file(file, overrides);
@@ -105,8 +105,8 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
   set_sensitivity_spec(campaign, spec);
   const doe::Design design = doe::build_design(spec);
 
-  const std::filesystem::path root = out.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
-                                                 : std::filesystem::path(out);
+  const std::filesystem::path root =
+      out.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem() : std::filesystem::path(out);
   io::write_atomic(root / "campaign.resolved.toml", campaign.to_toml());
   io::write_atomic(root / "design.csv", design.to_table().to_csv());
 
@@ -116,7 +116,8 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
   std::vector<std::string> kinds;
   for (std::size_t r = 0; r < design.n_runs(); ++r) {
     std::vector<double> natural(factors.size());
-    for (std::size_t k = 0; k < factors.size(); ++k) natural[k] = design.natural(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k));
+    for (std::size_t k = 0; k < factors.size(); ++k)
+      natural[k] = design.natural(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k));
     const auto sets = overrides_at(common, factors, natural);
     case_schema.load_file(base, sets);
     batch.push_back({base, sets, root / "runs" / fmt::format("run_{:03d}", r + 1)});
@@ -160,7 +161,8 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
                                     results[i].ok ? "ok" : "failed: " + results[i].error};
     failed += results[i].ok ? 0 : 1;
     for (double v : points[i]) row.push_back(core::format_number(v));
-    for (std::size_t k = 0; k < factors.size(); ++k) row.push_back(core::format_number(factors[k].factor.to_coded(points[i][k])));
+    for (std::size_t k = 0; k < factors.size(); ++k)
+      row.push_back(core::format_number(factors[k].factor.to_coded(points[i][k])));
     for (const auto& name : responses) {
       const double v = response_of(results[i], name);
       row.push_back(std::isfinite(v) ? core::format_number(v) : "");
@@ -178,8 +180,8 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
   std::string page = fmt::format("# DOE campaign: {}\n\nBase case `{}`, design `{}` ({} runs), model `{}`.\n\n",
                                  std::filesystem::path(file).stem().string(), base, design.type, design.n_runs(),
                                  campaign.string("campaign.model"));
-  page += fmt::format("Runs: {} ok, {} failed. Results: `results.csv`; each run in `runs/`.\n\n",
-                      batch.size() - failed, failed);
+  page += fmt::format("Runs: {} ok, {} failed. Results: `results.csv`; each run in `runs/`.\n\n", batch.size() - failed,
+                      failed);
   std::vector<std::vector<std::string>> check_rows;
   nlohmann::json summary = {{"runs", batch.size()}, {"failed", failed}, {"responses", nlohmann::json::object()}};
   for (const auto& name : responses) {
@@ -211,21 +213,24 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
     page += "\n";
     for (const auto& chart : charts) {
       if (chart.extension() == ".png") {
-        page += fmt::format("![{}]({})\n\n", chart.stem().string(),
-                            std::filesystem::relative(chart, root).string());
+        page += fmt::format("![{}]({})\n\n", chart.stem().string(), std::filesystem::relative(chart, root).string());
       }
     }
     nlohmann::json checks = nlohmann::json::array();
     for (std::size_t i = 0; i < batch.size(); ++i) {
       if (kinds[i] == "design") continue;
       Vector coded(static_cast<Eigen::Index>(factors.size()));
-      for (std::size_t k = 0; k < factors.size(); ++k) coded[static_cast<Eigen::Index>(k)] = factors[k].factor.to_coded(points[i][k]);
+      for (std::size_t k = 0; k < factors.size(); ++k)
+        coded[static_cast<Eigen::Index>(k)] = factors[k].factor.to_coded(points[i][k]);
       const double predicted = doe::predict(analysis.fit, coded).value;
       const double simulated = response_of(results[i], name);
-      const double error = std::isfinite(simulated) && simulated != 0 ? 100.0 * (predicted - simulated) / simulated : std::nan("");
+      const double error =
+          std::isfinite(simulated) && simulated != 0 ? 100.0 * (predicted - simulated) / simulated : std::nan("");
       check_rows.push_back({batch[i].folder.filename().string(), name, core::format_number(simulated),
                             core::format_number(predicted), std::isfinite(error) ? core::format_number(error) : ""});
-      checks.push_back({{"run", batch[i].folder.filename().string()}, {"simulated", simulated}, {"predicted", predicted},
+      checks.push_back({{"run", batch[i].folder.filename().string()},
+                        {"simulated", simulated},
+                        {"predicted", predicted},
                         {"error_percent", error}});
     }
     summary["responses"][name] = {{"r2", analysis.fit.r2}, {"adj_r2", analysis.fit.adj_r2}, {"checks", checks}};

@@ -15,8 +15,7 @@ namespace bfsi::cli {
 io::Schema campaign_schema();
 
 /// Runs a campaign file; returns the exit code (0: every run and the analysis succeeded).
-int run_campaign(const std::string& file, const std::vector<std::string>& overrides, const std::string& out,
-                 int jobs);
+int run_campaign(const std::string& file, const std::vector<std::string>& overrides, const std::string& out, int jobs);
 
 /// Registers `bfsi doe run CAMPAIGN.toml` under the doe command.
 void add_doe_run_command(CLI::App* doe, Globals& globals, Action& action);

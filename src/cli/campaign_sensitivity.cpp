@@ -17,9 +17,12 @@
 namespace bfsi::cli {
 
 void add_sensitivity_keys(io::Schema& campaign, io::Schema& factor_table) {
-  campaign.add_bool("campaign.second_order", false).doc("sensitivity design: also the BA_i blocks, for S_ij (N (2k + 2) runs)");
+  campaign.add_bool("campaign.second_order", false)
+      .doc("sensitivity design: also the BA_i blocks, for S_ij (N (2k + 2) runs)");
   campaign.add_integer("campaign.levels", 4).range(2, 100).doc("morris design: levels p of the trajectory grid (even)");
-  campaign.add_integer("campaign.bootstrap", 1000).range(0, 100000).doc("Bootstrap resamples of the Sobol' and Morris intervals");
+  campaign.add_integer("campaign.bootstrap", 1000)
+      .range(0, 100000)
+      .doc("Bootstrap resamples of the Sobol' and Morris intervals");
   campaign.add_real("campaign.confidence", 0.95).range(0.5, 0.9999).doc("Level of the confidence intervals");
   campaign.add_strings("campaign.limits", {})
       .doc("Limits whose exceedance probability is reported, \"RESPONSE>VALUE\" or \"RESPONSE<VALUE\"");
@@ -38,8 +41,9 @@ void set_sensitivity_spec(const io::Case& campaign, doe::DesignSpec& spec) {
   }
   const std::string& type = spec.type;
   if (any && (type == "morris" || type == "morris-radial")) {
-    throw core::InputError(campaign.describe("campaign.design", "a morris design screens over the factor ranges: "
-                                                                "remove the factors' distributions"));
+    throw core::InputError(campaign.describe("campaign.design",
+                                             "a morris design screens over the factor ranges: "
+                                             "remove the factors' distributions"));
   }
   const auto types = doe::sensitivity_design_types();
   if (any && std::find(types.begin(), types.end(), type) == types.end()) {
@@ -63,9 +67,10 @@ std::string sensitivity_section(const io::Case& campaign, const doe::Design& des
                                 const std::filesystem::path& root, nlohmann::json& summary) {
   const auto types = doe::sensitivity_design_types();
   if (std::find(types.begin(), types.end(), design.type) == types.end()) return "";
-  const doe::SensitivityMethod method = design.type == "sensitivity"                               ? doe::SensitivityMethod::sobol
-                                        : design.type == "morris" || design.type == "morris-radial" ? doe::SensitivityMethod::morris
-                                                                                                    : doe::SensitivityMethod::uncertainty;
+  const doe::SensitivityMethod method = design.type == "sensitivity" ? doe::SensitivityMethod::sobol
+                                        : design.type == "morris" || design.type == "morris-radial"
+                                            ? doe::SensitivityMethod::morris
+                                            : doe::SensitivityMethod::uncertainty;
   std::vector<doe::Limit> limits;
   for (const auto& l : campaign.strings("campaign.limits")) limits.push_back(doe::parse_limit(l));
   doe::SobolOptions options;
@@ -81,8 +86,8 @@ std::string sensitivity_section(const io::Case& campaign, const doe::Design& des
   for (const auto& response : campaign.strings("campaign.responses")) {
     doe::SensitivityResult result;
     try {
-      result = doe::analyze_sensitivity(design.coded, doe::response_column(design_table, response), names, response, method,
-                                        options, limits);
+      result = doe::analyze_sensitivity(design.coded, doe::response_column(design_table, response), names, response,
+                                        method, options, limits);
     } catch (const core::InputError& e) {
       core::logger("campaign")->warn("no sensitivity of {}: {}", response, e.what());
       page += fmt::format("### {}\n\nNo sensitivity: {}\n\n", response, e.what());

@@ -83,8 +83,9 @@ void add_model_options(CLI::App* command, ModelInput& in, bool data_required) {
   command->add_option("--factors-file", in.factors_file,
                       "TOML file of [[factor]] tables (name, unit, low, high, levels, coding)");
   command->add_flag("--coded", in.coded, "The factor columns of DATA hold coded values");
-  command->add_option("--categorical", in.categorical,
-                      "Factors taken as categorical (or 'all'): a general linear model of their level means")
+  command
+      ->add_option("--categorical", in.categorical,
+                   "Factors taken as categorical (or 'all'): a general linear model of their level means")
       ->delimiter(',');
   command->add_flag("--backward", in.backward, "Hierarchical backward elimination of the model terms");
   command->add_option("--alpha", in.alpha, "Significance level")->capture_default_str();

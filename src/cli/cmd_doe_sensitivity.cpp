@@ -37,24 +37,33 @@ struct Source {
 void add_source_options(CLI::App* command, Source& s) {
   command->add_option("DATA", s.data, "CSV of runs with NAME and NAME_coded columns (a campaign's results.csv)");
   command->add_option("-r,--response", s.responses, "Response column(s)")->delimiter(',');
-  command->add_option("-m,--model", s.model, "Fit this model to DATA and use it as the surrogate (linear, 2fi, quadratic, ...)");
-  command->add_option("-f,--factors", s.factors, "Factor columns of DATA for --model: NAME or NAME=LOW:HIGH (default: NAME_coded columns)");
+  command->add_option("-m,--model", s.model,
+                      "Fit this model to DATA and use it as the surrogate (linear, 2fi, quadratic, ...)");
+  command->add_option("-f,--factors", s.factors,
+                      "Factor columns of DATA for --model: NAME or NAME=LOW:HIGH (default: NAME_coded columns)");
   command->add_option("--factors-file", s.factors_file, "TOML file of [[factor]] tables for --model");
   command->add_option("--surrogate", s.surrogate, "Polynomial surrogate file ([[factor]] and [surrogate] tables)");
-  command->add_option("--samples", s.samples, "Base points N of a sampled surrogate (Saltelli) or samples (uncertainty)")
+  command
+      ->add_option("--samples", s.samples, "Base points N of a sampled surrogate (Saltelli) or samples (uncertainty)")
       ->capture_default_str()
       ->check(CLI::Range(2, 10'000'000));
-  command->add_option("--confidence", s.confidence, "Level of the intervals")->capture_default_str()->check(CLI::Range(0.5, 0.9999));
+  command->add_option("--confidence", s.confidence, "Level of the intervals")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 0.9999));
   command->add_option("--seed", s.seed, "Seed of the samples and of the bootstrap")->capture_default_str();
   command->add_option("--json", s.json, "Also write the results as JSON to this file");
-  command->add_option("--plots", s.plots, "Write the charts (PNG and SVG) into this folder (one subfolder per response)");
+  command->add_option("--plots", s.plots,
+                      "Write the charts (PNG and SVG) into this folder (one subfolder per response)");
 }
 
-bool uses_surrogate(const Source& s) { return !s.surrogate.empty() || !s.model.empty(); }
+bool uses_surrogate(const Source& s) {
+  return !s.surrogate.empty() || !s.model.empty();
+}
 
 std::vector<doe::Surrogate> surrogates_of(const Source& s) {
   if (!s.surrogate.empty()) {
-    if (!s.data.empty()) throw core::InputError("give either DATA (with --model to fit one) or --surrogate FILE, not both");
+    if (!s.data.empty())
+      throw core::InputError("give either DATA (with --model to fit one) or --surrogate FILE, not both");
     return {doe::load_surrogate(s.surrogate)};
   }
   if (s.data.empty()) throw core::InputError("--model needs DATA.csv to fit");
@@ -73,9 +82,13 @@ std::vector<doe::Surrogate> surrogates_of(const Source& s) {
   return out;
 }
 
-void print(const std::string& text) { std::fputs(text.c_str(), stdout); }
+void print(const std::string& text) {
+  std::fputs(text.c_str(), stdout);
+}
 
-doe::SobolOptions sobol_options(const Source& s) { return {s.bootstrap, s.confidence, s.seed}; }
+doe::SobolOptions sobol_options(const Source& s) {
+  return {s.bootstrap, s.confidence, s.seed};
+}
 
 void write_outputs(const Source& s, const nlohmann::json& doc) {
   if (!s.json.empty()) io::write_json(s.json, doc);
@@ -90,7 +103,8 @@ int run_sensitivity(const Source& s, const std::string& method_name, bool second
           doe::sampled_polynomial_indices(surrogate.model, surrogate.beta, s.samples, second_order, sobol_options(s));
       print(fmt::format("== {} (surrogate {}) ==\n", surrogate.response, surrogate.model.spec()));
       print(doe::comparison_text(exact, sampled));
-      doc["results"].push_back({{"response", surrogate.response}, {"surrogate", surrogate.model.spec()},
+      doc["results"].push_back({{"response", surrogate.response},
+                                {"surrogate", surrogate.model.spec()},
                                 {"comparison", doe::comparison_json(exact, sampled)}});
       if (!s.plots.empty()) {
         doe::SensitivityResult result;
@@ -104,7 +118,8 @@ int run_sensitivity(const Source& s, const std::string& method_name, bool second
     write_outputs(s, doc);
     return 0;
   }
-  if (s.data.empty()) throw core::InputError("give DATA.csv with --response, or --surrogate FILE.toml (or DATA with --model)");
+  if (s.data.empty())
+    throw core::InputError("give DATA.csv with --response, or --surrogate FILE.toml (or DATA with --model)");
   if (s.responses.empty()) throw core::InputError("name the response column (--response NAME)");
   const io::CsvTable table = doe::design_runs(io::CsvTable::read(s.data));
   const doe::RunTable runs = doe::read_run_table(table);
@@ -138,8 +153,10 @@ int run_uncertainty(const Source& s, const std::vector<std::string>& dist_specs,
     if (!s.plots.empty()) report::write_sensitivity_charts(result, limits, std::filesystem::path(s.plots) / response);
   };
   if (!uses_surrogate(s)) {
-    if (!dist_specs.empty()) throw core::InputError("--dist needs a surrogate to sample (--surrogate, or DATA with --model)");
-    if (s.data.empty()) throw core::InputError("give DATA.csv with --response, or --surrogate FILE.toml (or DATA with --model)");
+    if (!dist_specs.empty())
+      throw core::InputError("--dist needs a surrogate to sample (--surrogate, or DATA with --model)");
+    if (s.data.empty())
+      throw core::InputError("give DATA.csv with --response, or --surrogate FILE.toml (or DATA with --model)");
     if (s.responses.empty()) throw core::InputError("name the response column (--response NAME)");
     const io::CsvTable table = doe::design_runs(io::CsvTable::read(s.data));
     for (const auto& response : s.responses) {
@@ -183,9 +200,12 @@ int run_uncertainty(const Source& s, const std::vector<std::string>& dist_specs,
       inputs.push_back({{"factor", surrogate.factors[j].name}, {"distribution", distributions[j].describe()}});
     print(fmt::format("== {} (surrogate {}, {} {} samples) ==\n", surrogate.response, surrogate.model.spec(), s.samples,
                       doe::to_string(method)));
-    for (const auto& input : inputs) print(fmt::format("  {}: {}\n", input["factor"].get<std::string>(), input["distribution"].get<std::string>()));
+    for (const auto& input : inputs)
+      print(fmt::format("  {}: {}\n", input["factor"].get<std::string>(), input["distribution"].get<std::string>()));
     finish(surrogate.response, std::vector<double>(y.data(), y.data() + y.size()),
-           {{"surrogate", surrogate.model.spec()}, {"sampling", doe::to_string(method)}, {"factors", inputs},
+           {{"surrogate", surrogate.model.spec()},
+            {"sampling", doe::to_string(method)},
+            {"factors", inputs},
             {"outside_ranges", outside}});
   }
   write_outputs(s, doc);
@@ -197,12 +217,14 @@ int run_uncertainty(const Source& s, const std::vector<std::string>& dist_specs,
 void add_doe_sensitivity_commands(CLI::App* doe_app, Action& action) {
   {
     auto* command = doe_app->add_subcommand(
-        "sensitivity", "Sobol' indices (Saltelli sample) or Morris screening of runs; analytic and sampled indices of a surrogate");
+        "sensitivity",
+        "Sobol' indices (Saltelli sample) or Morris screening of runs; analytic and sampled indices of a surrogate");
     auto s = std::make_shared<Source>();
     auto method = std::make_shared<std::string>("auto");
     auto second = std::make_shared<bool>(false);
     add_source_options(command, *s);
-    command->add_option("--method", *method, "auto | sobol | morris (auto: from the layout of the runs)")->capture_default_str();
+    command->add_option("--method", *method, "auto | sobol | morris (auto: from the layout of the runs)")
+        ->capture_default_str();
     command->add_option("--bootstrap", s->bootstrap, "Bootstrap resamples of the intervals")->capture_default_str();
     command->add_flag("--second-order", *second, "Sampled surrogate: also the second-order indices");
     command->callback([&action, s, method, second] {
@@ -211,8 +233,9 @@ void add_doe_sensitivity_commands(CLI::App* doe_app, Action& action) {
   }
   {
     auto* command = doe_app->add_subcommand(
-        "uncertainty", "Propagate factor distributions through a surrogate (or summarise sampled runs): mean, sd, "
-                       "quantiles, P(limit exceeded)");
+        "uncertainty",
+        "Propagate factor distributions through a surrogate (or summarise sampled runs): mean, sd, "
+        "quantiles, P(limit exceeded)");
     auto s = std::make_shared<Source>();
     auto dists = std::make_shared<std::vector<std::string>>();
     auto limits = std::make_shared<std::vector<std::string>>();
@@ -223,7 +246,8 @@ void add_doe_sensitivity_commands(CLI::App* doe_app, Action& action) {
                         "NAME=normal:MEAN:SD, uniform:LOW:HIGH, lognormal:MEAN:SD, truncated-normal:MEAN:SD:LOW:HIGH "
                         "(repeatable; other factors uniform over their range)");
     command->add_option("--sampling", *sampling, "qmc (scrambled Sobol') or mc (Monte Carlo)")->capture_default_str();
-    command->add_option("--limit", *limits, "RESPONSE>VALUE or RESPONSE<VALUE: probability of exceeding it (repeatable)");
+    command->add_option("--limit", *limits,
+                        "RESPONSE>VALUE or RESPONSE<VALUE: probability of exceeding it (repeatable)");
     command->callback([&action, s, dists, sampling, limits] {
       action = [s, dists, sampling, limits] { return run_uncertainty(*s, *dists, *sampling, *limits); };
     });

@@ -35,15 +35,16 @@ int run_modes(const std::string& file, const std::vector<std::string>& overrides
     log->info("model = nonlinear: these are the small-amplitude (Hermite FE) modes of the undeformed strip");
   }
 
-  std::printf("strip: L = %g m, EI = %g N m^2, rhoA = %g kg/m, mass %g kg; %s\n", strip.length,
-              strip.bending_stiffness, strip.mass_per_length, modes.mass, modes.source.c_str());
+  std::printf("strip: L = %g m, EI = %g N m^2, rhoA = %g kg/m, mass %g kg; %s\n", strip.length, strip.bending_stiffness,
+              strip.mass_per_length, modes.mass, modes.source.c_str());
   std::printf("%4s  %14s  %14s  %16s  %12s\n", "mode", "f (Hz)", "omega (rad/s)", "uniform f (Hz)", "difference");
   io::CsvWriter table(folder.file("frequencies.csv"),
                       {"mode", "frequency_hz", "omega_rad_s", "uniform_closed_form_hz", "relative_difference"});
   nlohmann::json frequencies = nlohmann::json::array();
   for (int i = 0; i < modes.n_modes(); ++i) {
     const double omega = modes.omega[i];
-    const double uniform = structure::cantilever_omega(i + 1, strip.length, strip.bending_stiffness, strip.mass_per_length);
+    const double uniform =
+        structure::cantilever_omega(i + 1, strip.length, strip.bending_stiffness, strip.mass_per_length);
     const double difference = omega / uniform - 1.0;
     std::printf("%4d  %14.6g  %14.6g  %16.6g  %+12.3e\n", i + 1, omega / (2.0 * std::numbers::pi), omega,
                 uniform / (2.0 * std::numbers::pi), difference);

@@ -33,8 +33,8 @@ int run_case(const std::string& file, const std::vector<std::string>& overrides,
   log->info("{}: scenario {} -> {}", file, scenario.name, folder.root().string());
 
   nlohmann::json summary;
-  summary["case"] = config.string("case.name").empty() ? std::filesystem::path(file).stem().string()
-                                                       : config.string("case.name");
+  summary["case"] =
+      config.string("case.name").empty() ? std::filesystem::path(file).stem().string() : config.string("case.name");
   summary["scenario"] = scenario.name;
   summary["bfsi_version"] = bfsi::kVersion;
   summary["case_file"] = file;

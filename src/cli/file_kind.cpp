@@ -19,7 +19,8 @@ struct KindInfo {
 };
 
 constexpr KindInfo kKinds[] = {
-    {"case", "a simulation case", "`bfsi run {}` (or `bfsi modes`, `bfsi mesh`, `bfsi flow` for its [strip], [mesh], [fluid.fv])"},
+    {"case", "a simulation case",
+     "`bfsi run {}` (or `bfsi modes`, `bfsi mesh`, `bfsi flow` for its [strip], [mesh], [fluid.fv])"},
     {"study", "a study file", "`bfsi study {}`"},
     {"campaign", "a campaign file", "`bfsi doe run {}`"},
     {"surrogate", "a surrogate model file", "`bfsi doe predict --surrogate {}` (or solve, optimize)"},
@@ -78,11 +79,12 @@ void require_case_sections(const std::string& file, const std::vector<std::strin
     if (!has_section(root, overrides, section)) missing.push_back("[" + section + "]");
   }
   if (missing.empty()) return;
-  throw core::InputError(fmt::format("{}: this case has no {}: `{}` needs {}{}", file, fmt::join(missing, " and no "),
-                                     command, fmt::join(missing, " and "),
-                                     root.contains("simulation") || root.contains("vacuum") || root.contains("added_mass")
-                                         ? fmt::format("; run this case with `bfsi run {}`", file)
-                                         : std::string()));
+  throw core::InputError(
+      fmt::format("{}: this case has no {}: `{}` needs {}{}", file, fmt::join(missing, " and no "), command,
+                  fmt::join(missing, " and "),
+                  root.contains("simulation") || root.contains("vacuum") || root.contains("added_mass")
+                      ? fmt::format("; run this case with `bfsi run {}`", file)
+                      : std::string()));
 }
 
 void require_flow_case(const std::string& file, const std::vector<std::string>& overrides) {

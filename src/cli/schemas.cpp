@@ -3,18 +3,20 @@
 
 #include <fmt/format.h>
 
-#include "core/error.hpp"
-#include "core/strings.hpp"
 #include "cli/campaign.hpp"
 #include "cli/file_kind.hpp"
 #include "cli/study.hpp"
+#include "core/error.hpp"
+#include "core/strings.hpp"
 #include "doe/factor.hpp"
 #include "doe/surrogate.hpp"
 #include "sim/case_schema.hpp"
 
 namespace bfsi::cli {
 
-std::vector<std::string> file_kinds() { return {"case", "study", "campaign", "surrogate", "factor"}; }
+std::vector<std::string> file_kinds() {
+  return {"case", "study", "campaign", "surrogate", "factor"};
+}
 
 io::Schema schema_for(const std::string& kind) {
   if (kind == "case") return sim::case_schema();
@@ -24,10 +26,8 @@ io::Schema schema_for(const std::string& kind) {
   if (kind == "surrogate") return doe::surrogate_schema();
   const auto kinds = file_kinds();
   const auto guess = core::closest_match(kind, kinds);
-  throw core::InputError(fmt::format("unknown kind of file '{}'{}", kind,
-                                     core::did_you_mean(guess)));
+  throw core::InputError(fmt::format("unknown kind of file '{}'{}", kind, core::did_you_mean(guess)));
 }
-
 
 io::Case load_any_case(const std::string& file, const std::vector<std::string>& overrides) {
   return schema_for(file_kind(file)).load_file(file, overrides);

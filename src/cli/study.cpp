@@ -24,8 +24,9 @@ io::Schema study_schema() {
   schema.add_strings("study.labels", {}).doc("Legend of each value; empty: key = value");
   schema.add_strings("study.set", {}).doc("Overrides (key=value) applied to every run");
   schema.add_strings("study.plots", {"pitch_deg"}).doc("history.csv columns overlaid, one plot each");
-  schema.add_strings("study.responses", {"theta_max_deg", "theta_amplitude_deg", "frequency_hz",
-                                         "max_angular_acceleration_rad_s2"})
+  schema
+      .add_strings("study.responses",
+                   {"theta_max_deg", "theta_amplitude_deg", "frequency_hz", "max_angular_acceleration_rad_s2"})
       .doc("summary.json responses tabulated in results.csv");
   return schema;
 }
@@ -45,8 +46,8 @@ int run_study(const std::string& file, const std::vector<std::string>& overrides
   if (!labels.empty() && labels.size() != values.size()) {
     throw core::InputError(study.describe("study.labels", "needs one label per value"));
   }
-  const std::filesystem::path root = out.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem()
-                                                 : std::filesystem::path(out);
+  const std::filesystem::path root =
+      out.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem() : std::filesystem::path(out);
   std::vector<BatchJob> batch;
   std::vector<std::string> legend;
   for (std::size_t i = 0; i < values.size(); ++i) {
@@ -65,7 +66,8 @@ int run_study(const std::string& file, const std::vector<std::string>& overrides
   std::vector<std::vector<std::string>> rows;
   std::vector<std::filesystem::path> folders;
   for (std::size_t i = 0; i < batch.size(); ++i) {
-    std::vector<std::string> row = {core::format_number(values[i]), results[i].ok ? "ok" : "failed: " + results[i].error};
+    std::vector<std::string> row = {core::format_number(values[i]),
+                                    results[i].ok ? "ok" : "failed: " + results[i].error};
     for (const auto& name : responses) {
       const auto& r = results[i].summary.value("responses", nlohmann::json::object());
       row.push_back(r.contains(name) && r[name].is_number() ? core::format_number(r[name].get<double>()) : "");
@@ -75,9 +77,9 @@ int run_study(const std::string& file, const std::vector<std::string>& overrides
   }
   const io::CsvTable table(header, rows);
   io::write_atomic(root / "results.csv", table.to_csv());
-  std::string page = fmt::format("# Study: {}\n\nBase case `{}`, key `{}`.\n\n", std::filesystem::path(file).stem().string(),
-                                 base, key);
-  page += "| " + fmt::format("{}", fmt::join(header, " | ")) + " |\n|" + std::string() ;
+  std::string page = fmt::format("# Study: {}\n\nBase case `{}`, key `{}`.\n\n",
+                                 std::filesystem::path(file).stem().string(), base, key);
+  page += "| " + fmt::format("{}", fmt::join(header, " | ")) + " |\n|" + std::string();
   for (std::size_t i = 0; i < header.size(); ++i) page += "---|";
   page += "\n";
   for (const auto& row : rows) {

@@ -9,20 +9,20 @@ namespace bfsi::core {
 /// Bad input from a user: a case file, a CSV, a command-line value. The CLI exits with code 2.
 /// The message names the file, line, key and value where known, and what is allowed.
 class InputError : public std::runtime_error {
-public:
+ public:
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
 /// A failure while running valid input: divergence, a solver that did not converge, I/O.
 /// The CLI exits with code 1.
 class RuntimeError : public std::runtime_error {
-public:
+ public:
   explicit RuntimeError(const std::string& message) : std::runtime_error(message) {}
 };
 
 /// Programmer error: a broken invariant inside bfsi.
 class LogicError : public std::logic_error {
-public:
+ public:
   explicit LogicError(const std::string& message) : std::logic_error(message) {}
 };
 

@@ -12,6 +12,8 @@ void install_interrupt_handlers();
 int interrupt_signal();
 
 /// True once a handled signal arrived: a time loop finishes its step and stops.
-inline bool interrupt_requested() { return interrupt_signal() != 0; }
+inline bool interrupt_requested() {
+  return interrupt_signal() != 0;
+}
 
 }  // namespace bfsi::core

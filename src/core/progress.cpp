@@ -22,14 +22,22 @@ std::string format_duration(double seconds) {
 }
 
 Progress::Progress(std::string label, std::size_t total, std::FILE* stream)
-    : label_(std::move(label)), total_(std::max<std::size_t>(total, 1)), stream_(stream),
-      terminal_(stream != nullptr && isatty(fileno(stream)) != 0), start_(Clock::now()), last_draw_(start_) {
+    : label_(std::move(label)),
+      total_(std::max<std::size_t>(total, 1)),
+      stream_(stream),
+      terminal_(stream != nullptr && isatty(fileno(stream)) != 0),
+      start_(Clock::now()),
+      last_draw_(start_) {
   if (!g_enabled) finished_ = true;
 }
 
-Progress::~Progress() { finish(); }
+Progress::~Progress() {
+  finish();
+}
 
-void Progress::set_enabled(bool enabled) { g_enabled = enabled; }
+void Progress::set_enabled(bool enabled) {
+  g_enabled = enabled;
+}
 
 std::string Progress::render(const std::string& label, std::size_t done, std::size_t total, double elapsed_s,
                              const std::string& detail, int bar_width) {

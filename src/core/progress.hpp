@@ -12,7 +12,7 @@ namespace bfsi::core {
 /// On a terminal it redraws one line at most ten times a second; otherwise (a pipe, CI) it writes
 /// a plain line at every tenth of the work or every `plain_interval_s` seconds, whichever is sooner.
 class Progress {
-public:
+ public:
   Progress(std::string label, std::size_t total, std::FILE* stream = stderr);
   ~Progress();
   Progress(const Progress&) = delete;
@@ -29,7 +29,7 @@ public:
   static std::string render(const std::string& label, std::size_t done, std::size_t total, double elapsed_s,
                             const std::string& detail, int bar_width);
 
-private:
+ private:
   using Clock = std::chrono::steady_clock;
   std::string label_;
   std::size_t total_;

@@ -3,16 +3,18 @@
 
 #include <fmt/format.h>
 
-
 #include "core/error.hpp"
 
 namespace bfsi::coupling {
 
 std::string to_string(AccelerationKind kind) {
   switch (kind) {
-    case AccelerationKind::constant: return "constant";
-    case AccelerationKind::aitken: return "aitken";
-    case AccelerationKind::iqn_ils: return "iqn-ils";
+    case AccelerationKind::constant:
+      return "constant";
+    case AccelerationKind::aitken:
+      return "aitken";
+    case AccelerationKind::iqn_ils:
+      return "iqn-ils";
   }
   return "?";
 }
@@ -70,7 +72,8 @@ Vector IqnIls::next(const Vector& input, const Vector& output, int iteration) {
   const auto consider = [&](Columns& columns) {
     for (std::size_t i = 0; i < columns.residual_differences.size();) {
       const Vector& v = columns.residual_differences[i];
-      const bool room = static_cast<int>(basis.size()) < std::min<int>(settings_.max_columns, static_cast<int>(v.size()));
+      const bool room =
+          static_cast<int>(basis.size()) < std::min<int>(settings_.max_columns, static_cast<int>(v.size()));
       Vector w = v;
       Vector coefficients = Vector::Zero(static_cast<Eigen::Index>(basis.size()) + 1);
       for (int pass = 0; pass < 2; ++pass) {
@@ -124,9 +127,12 @@ std::unique_ptr<Acceleration> make_acceleration(const AccelerationSettings& sett
   BFSI_REQUIRE(settings.relaxation > 0.0 && settings.relaxation <= 2.0,
                core::InputError(fmt::format("coupling.relaxation = {}: must be in (0, 2]", settings.relaxation)));
   switch (settings.kind) {
-    case AccelerationKind::constant: return std::make_unique<ConstantRelaxation>(settings.relaxation);
-    case AccelerationKind::aitken: return std::make_unique<AitkenRelaxation>(settings.relaxation);
-    case AccelerationKind::iqn_ils: return std::make_unique<IqnIls>(settings);
+    case AccelerationKind::constant:
+      return std::make_unique<ConstantRelaxation>(settings.relaxation);
+    case AccelerationKind::aitken:
+      return std::make_unique<AitkenRelaxation>(settings.relaxation);
+    case AccelerationKind::iqn_ils:
+      return std::make_unique<IqnIls>(settings);
   }
   throw core::LogicError("make_acceleration: unknown kind");
 }

@@ -17,17 +17,17 @@ AccelerationKind parse_acceleration(const std::string& text);
 
 struct AccelerationSettings {
   AccelerationKind kind = AccelerationKind::iqn_ils;
-  double relaxation = 0.5;   ///< constant: the factor; aitken and iqn-ils: the first iteration's factor
-  int reuse = 8;             ///< iqn-ils: past time steps whose secant columns are kept
-  double filter = 1e-10;     ///< iqn-ils: QR filter, a column is dropped when its part orthogonal to
-                             ///< the newer ones is below filter times its norm
-  int max_columns = 100;     ///< iqn-ils: most columns (newest kept)
+  double relaxation = 0.5;  ///< constant: the factor; aitken and iqn-ils: the first iteration's factor
+  int reuse = 8;            ///< iqn-ils: past time steps whose secant columns are kept
+  double filter = 1e-10;    ///< iqn-ils: QR filter, a column is dropped when its part orthogonal to
+                            ///< the newer ones is below filter times its norm
+  int max_columns = 100;    ///< iqn-ils: most columns (newest kept)
 };
 
 /// The update of the interface input of iteration k+1 from the input x_k of iteration k and the
 /// output G(x_k) the coupled solvers returned for it. The scheme passes scaled vectors.
 class Acceleration {
-public:
+ public:
   virtual ~Acceleration() = default;
   virtual std::string name() const = 0;
   /// x_{k+1}; `iteration` is k (0: first iteration of a time step).
@@ -40,12 +40,12 @@ public:
 
 /// x_{k+1} = x_k + omega (G(x_k) - x_k).
 class ConstantRelaxation : public Acceleration {
-public:
+ public:
   explicit ConstantRelaxation(double omega) : omega_(omega) {}
   std::string name() const override { return "constant"; }
   Vector next(const Vector& input, const Vector& output, int iteration) override;
 
-private:
+ private:
   double omega_;
 };
 
@@ -53,13 +53,13 @@ private:
 ///   omega_k = -omega_{k-1} r_{k-1}.(r_k - r_{k-1}) / |r_k - r_{k-1}|^2,  r = G(x) - x,
 /// with omega_0 = the initial factor at the first iteration of every step.
 class AitkenRelaxation : public Acceleration {
-public:
+ public:
   explicit AitkenRelaxation(double initial) : initial_(initial) {}
   std::string name() const override { return "aitken"; }
   Vector next(const Vector& input, const Vector& output, int iteration) override;
   double factor() const { return omega_; }
 
-private:
+ private:
   double initial_;
   double omega_ = 0.0;
   Vector previous_residual_;
@@ -72,7 +72,7 @@ private:
 /// out nearly dependent columns; columns of the last `reuse` steps are kept, and
 /// constant relaxation while there is no column (the first iteration of a start from scratch).
 class IqnIls : public Acceleration {
-public:
+ public:
   explicit IqnIls(const AccelerationSettings& settings) : settings_(settings) {}
   std::string name() const override { return "iqn-ils"; }
   Vector next(const Vector& input, const Vector& output, int iteration) override;
@@ -81,7 +81,7 @@ public:
   /// Columns dropped by the filter so far.
   long n_filtered() const { return n_filtered_; }
 
-private:
+ private:
   struct Columns {
     std::vector<Vector> residual_differences;  // newest first
     std::vector<Vector> output_differences;

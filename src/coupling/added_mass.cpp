@@ -55,7 +55,9 @@ PanelStructure::PanelStructure(const AddedMassProblem& problem) : problem_(probl
   a1_ = a0_;
 }
 
-DataMap PanelStructure::start() { return {{"displacement", x0_}, {"velocity", v0_}, {"acceleration", a0_}}; }
+DataMap PanelStructure::start() {
+  return {{"displacement", x0_}, {"velocity", v0_}, {"acceleration", a0_}};
+}
 
 DataMap PanelStructure::solve(double dt, const DataMap& inputs) {
   ++n_solves_;
@@ -89,7 +91,9 @@ DataMap IncompressibleFluid::solve(double dt, const DataMap& inputs) {
   return {{"force", -added_mass_ * inputs.at("acceleration") + problem_.forcing(trial_time_)}};
 }
 
-void IncompressibleFluid::accept() { time_ = trial_time_; }
+void IncompressibleFluid::accept() {
+  time_ = trial_time_;
+}
 
 MonolithicPanels::MonolithicPanels(const AddedMassProblem& problem) : problem_(problem) {
   mass_ = problem_.structure_mass * Matrix::Identity(problem_.n_panels, problem_.n_panels) + problem_.added_mass();

@@ -14,13 +14,13 @@ namespace bfsi::coupling {
 /// the mass ratio mu. Monolithic equations:  (M_s + M_a) a + C v + K x = f(t),  f = F0 sin(W t).
 struct AddedMassProblem {
   int n_panels = 1;
-  double structure_mass = 1.0;       ///< m, per panel (kg)
-  double stiffness = 100.0;          ///< k, per panel (N/m)
-  double damping = 0.0;              ///< c, per panel (N s/m)
-  double mass_ratio = 0.5;           ///< mu = lambda_max(M_s^-1 M_a)
+  double structure_mass = 1.0;         ///< m, per panel (kg)
+  double stiffness = 100.0;            ///< k, per panel (N/m)
+  double damping = 0.0;                ///< c, per panel (N s/m)
+  double mass_ratio = 0.5;             ///< mu = lambda_max(M_s^-1 M_a)
   double initial_displacement = 0.01;  ///< m (a half-sine over the panels)
-  double forcing_amplitude = 0.0;    ///< F0 (N per panel)
-  double forcing_frequency = 0.0;    ///< W (rad/s)
+  double forcing_amplitude = 0.0;      ///< F0 (N per panel)
+  double forcing_frequency = 0.0;      ///< W (rad/s)
 
   /// The added-mass matrix M_a (n x n, symmetric positive definite).
   Matrix added_mass() const;
@@ -35,7 +35,7 @@ struct AddedMassProblem {
 /// The structure: M_s a + C v + K x = F (the fluid force), Newmark average acceleration
 /// (trapezoidal). Writes "displacement", "velocity", "acceleration"; reads "force".
 class PanelStructure : public Participant {
-public:
+ public:
   explicit PanelStructure(const AddedMassProblem& problem);
   std::string name() const override { return "structure"; }
   DataMap start() override;
@@ -43,7 +43,7 @@ public:
   void accept() override;
   long n_solves() const { return n_solves_; }
 
-private:
+ private:
   AddedMassProblem problem_;
   Vector x0_, v0_, a0_, x1_, v1_, a1_;
   long n_solves_ = 0;
@@ -52,7 +52,7 @@ private:
 /// The fluid: F = -M_a a + f(t_{n+1}) from the structure's acceleration. Writes "force"; reads
 /// "acceleration".
 class IncompressibleFluid : public Participant {
-public:
+ public:
   explicit IncompressibleFluid(const AddedMassProblem& problem);
   std::string name() const override { return "fluid"; }
   DataMap start() override;
@@ -60,7 +60,7 @@ public:
   void accept() override;
   long n_solves() const { return n_solves_; }
 
-private:
+ private:
   AddedMassProblem problem_;
   Matrix added_mass_;
   double time_ = 0.0;
@@ -70,7 +70,7 @@ private:
 
 /// The monolithic solution with the same Newmark rule: what strong coupling converges to.
 class MonolithicPanels {
-public:
+ public:
   explicit MonolithicPanels(const AddedMassProblem& problem);
   void step(double dt);
   const Vector& displacement() const { return x_; }
@@ -78,7 +78,7 @@ public:
   const Vector& acceleration() const { return a_; }
   double time() const { return time_; }
 
-private:
+ private:
   AddedMassProblem problem_;
   Matrix mass_;
   Vector x_, v_, a_;

@@ -7,15 +7,18 @@ void declare_schema(io::Schema& schema) {
   schema.section("coupling", "Partitioned coupling of the fluid and the flying body (weak or strong).");
   schema.add_string("coupling.scheme", "implicit-serial")
       .choices({"explicit-serial", "explicit-parallel", "implicit-serial", "implicit-parallel"})
-      .doc("explicit: one exchange per step (weak); implicit: iterate to convergence (strong), serial "
-           "Gauss-Seidel or parallel Jacobi");
+      .doc(
+          "explicit: one exchange per step (weak); implicit: iterate to convergence (strong), serial "
+          "Gauss-Seidel or parallel Jacobi");
   schema.add_string("coupling.acceleration", "iqn-ils")
       .choices({"constant", "aitken", "iqn-ils"})
       .doc("Implicit schemes: constant under-relaxation, Aitken, or quasi-Newton IQN-ILS");
   schema.add_real("coupling.relaxation", 0.5)
       .range(0.0, 2.0)
       .doc("Constant relaxation factor; aitken / iqn-ils: factor of the first iteration");
-  schema.add_integer("coupling.reuse", 8).range(0, 1000).doc("IQN-ILS: past time steps whose secant columns are reused");
+  schema.add_integer("coupling.reuse", 8)
+      .range(0, 1000)
+      .doc("IQN-ILS: past time steps whose secant columns are reused");
   schema.add_real("coupling.filter", 1e-10).range(0.0, 1.0).doc("IQN-ILS: QR filter threshold (relative)");
   schema.add_integer("coupling.max_columns", 100).range(1, 100000).doc("IQN-ILS: most secant columns kept");
   schema.add_string("coupling.predictor", "constant")
@@ -35,17 +38,22 @@ void declare_schema(io::Schema& schema) {
   schema.add_bool("coupling.statistics", true).doc("Write coupling.csv: iterations and residuals per step");
   io::Schema measure;
   measure.add_string("data", "").required().doc("Name of the coupled datum");
-  measure.add_string("measure", "relative").choices({"absolute", "relative", "residual-relative"}).doc("Kind of measure");
+  measure.add_string("measure", "relative")
+      .choices({"absolute", "relative", "residual-relative"})
+      .doc("Kind of measure");
   measure.add_real("limit", 1e-6).positive().doc("Converged when the measure is at most this");
   schema.add_table_array("coupling.convergence", measure).doc("Convergence measures per coupled datum (all must hold)");
 
-  schema.section("added_mass", "Scenario added_mass: spring-mass panels driving an incompressible fluid (coupling model problem).");
+  schema.section("added_mass",
+                 "Scenario added_mass: spring-mass panels driving an incompressible fluid (coupling model problem).");
   schema.add_integer("added_mass.panels", 1).range(1, 1000).doc("Panels (1: a piston on a fluid column)");
   schema.add_real("added_mass.structure_mass", 1.0).positive().unit("kg").doc("Mass of each panel");
   schema.add_real("added_mass.stiffness", 100.0).non_negative().unit("N/m").doc("Spring stiffness of each panel");
   schema.add_real("added_mass.damping", 0.0).non_negative().unit("N s/m").doc("Damping of each panel");
   schema.add_real("added_mass.mass_ratio", 0.5).non_negative().doc("Added-mass ratio mu = lambda_max(M_s^-1 M_a)");
-  schema.add_real("added_mass.initial_displacement", 0.01).unit("m").doc("Initial displacement (half-sine over panels)");
+  schema.add_real("added_mass.initial_displacement", 0.01)
+      .unit("m")
+      .doc("Initial displacement (half-sine over panels)");
   schema.add_real("added_mass.forcing_amplitude", 0.0).unit("N").doc("Fluid pressure force F0 sin(W t) on each panel");
   schema.add_real("added_mass.forcing_frequency", 0.0).non_negative().unit("rad/s").doc("W of the forcing");
   schema.add_real("added_mass.end_time", 2.0).positive().unit("s").doc("Simulated time");

@@ -58,9 +58,9 @@ struct CouplingSettings {
 
 /// What one time step of the coupling did.
 struct StepReport {
-  long step = 0;             ///< 1 for the first step
-  double time = 0.0;         ///< t_{n+1}
-  int iterations = 1;        ///< coupling iterations (1 for explicit schemes)
+  long step = 0;       ///< 1 for the first step
+  double time = 0.0;   ///< t_{n+1}
+  int iterations = 1;  ///< coupling iterations (1 for explicit schemes)
   bool converged = true;
   std::vector<double> residuals;  ///< the final value of each convergence measure, in settings order
 };
@@ -70,7 +70,7 @@ struct StepReport {
 /// with the data of the previous iteration. Serial schemes iterate on (and accelerate) the data of
 /// the second participant, parallel schemes on the data of both.
 class CouplingScheme {
-public:
+ public:
   CouplingScheme(CouplingSettings settings, Participant& first, Participant& second);
   ~CouplingScheme();
   CouplingScheme(const CouplingScheme&) = delete;
@@ -94,7 +94,7 @@ public:
   long n_steps() const { return n_steps_; }
   const CouplingSettings& settings() const { return settings_; }
 
-private:
+ private:
   void check_data(const DataMap& values, const DataMap& reference, const std::string& who) const;
   DataMap merge(const DataMap& a, const DataMap& b) const;
 

@@ -32,7 +32,9 @@ DataMap FlyingBodyParticipant::outputs() const {
   return data;
 }
 
-DataMap FlyingBodyParticipant::start() { return outputs(); }
+DataMap FlyingBodyParticipant::start() {
+  return outputs();
+}
 
 DataMap FlyingBodyParticipant::receive_initial(const DataMap& inputs) {
   body_.set_accepted_loads(loads_from(inputs));
@@ -48,8 +50,9 @@ body::FlyingBodyLoads FlyingBodyParticipant::loads_from(const DataMap& inputs) c
   body::FlyingBodyLoads loads;
   loads.strip_loads_inertial = true;
   if (const auto it = inputs.find("body_load"); it != inputs.end()) {
-    BFSI_REQUIRE(it->second.size() == 3,
-                 core::LogicError(fmt::format("datum body_load: {} values, expected 3 [Fx, Fy, Mz]", it->second.size())));
+    BFSI_REQUIRE(
+        it->second.size() == 3,
+        core::LogicError(fmt::format("datum body_load: {} values, expected 3 [Fx, Fy, Mz]", it->second.size())));
     loads.body.force = Vector3(it->second(0), it->second(1), 0.0);
     loads.body.moment = Vector3(0.0, 0.0, it->second(2));
   }

@@ -15,7 +15,7 @@ namespace bfsi::coupling {
 ///   writes "body_motion"     [x, y, pitch, vx, vy, rate, ax, ay, angular acceleration] of the CG
 ///          "strip<j>_position", "strip<j>_velocity" [x_0, y_0, x_1, y_1, ...] at the stations
 class FlyingBodyParticipant : public Participant {
-public:
+ public:
   explicit FlyingBodyParticipant(body::FlyingBody& body) : body_(body) {}
   std::string name() const override { return "flying body"; }
   DataMap start() override;
@@ -33,7 +33,7 @@ public:
   static Vector flatten(const std::vector<Vector2>& points);
   static std::vector<Vector2> unflatten(const Vector& flat);
 
-private:
+ private:
   DataMap outputs() const;
   body::FlyingBodyLoads loads_from(const DataMap& inputs) const;
   body::FlyingBody& body_;

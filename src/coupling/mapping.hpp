@@ -17,7 +17,7 @@ namespace bfsi::coupling {
 /// The force pair f carries the moment of the offset, so the station forces have the same total force,
 /// the same moment about any point and the same power as the surface forces, to round-off.
 class StripSurfaceMapping {
-public:
+ public:
   /// `surface`: fluid surface points; `stations`: strip station points (at least 2), same frame.
   StripSurfaceMapping(const std::vector<Vector2>& surface, const std::vector<Vector2>& stations);
 
@@ -27,11 +27,12 @@ public:
   /// Consistent: surface point positions from the current station positions.
   std::vector<Vector2> positions(const std::vector<Vector2>& stations) const;
   /// Consistent: surface point velocities from the current station positions and velocities.
-  std::vector<Vector2> velocities(const std::vector<Vector2>& stations, const std::vector<Vector2>& station_velocities) const;
+  std::vector<Vector2> velocities(const std::vector<Vector2>& stations,
+                                  const std::vector<Vector2>& station_velocities) const;
   /// Conservative: nodal forces (N) at the surface points to nodal forces at the stations (current positions).
   std::vector<Vector2> forces(const std::vector<Vector2>& stations, const std::vector<Vector2>& surface_forces) const;
 
-private:
+ private:
   struct Attachment {
     std::size_t segment = 0;  // stations segment, segment + 1
     double t = 0.0;

@@ -15,7 +15,7 @@ using DataMap = std::map<std::string, Vector>;
 /// One solver of the coupled problem. The coupling scheme calls start() once, then per step
 /// solve() one or more times, always from the accepted state at t_n, and accept() once.
 class Participant {
-public:
+ public:
   virtual ~Participant() = default;
 
   virtual std::string name() const = 0;
@@ -34,6 +34,8 @@ public:
 };
 
 /// Euclidean norm of one datum.
-inline double norm(const Vector& value) { return value.norm(); }
+inline double norm(const Vector& value) {
+  return value.norm();
+}
 
 }  // namespace bfsi::coupling

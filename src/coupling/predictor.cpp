@@ -9,9 +9,12 @@ namespace bfsi::coupling {
 
 std::string to_string(PredictorKind kind) {
   switch (kind) {
-    case PredictorKind::constant: return "constant";
-    case PredictorKind::linear: return "linear";
-    case PredictorKind::quadratic: return "quadratic";
+    case PredictorKind::constant:
+      return "constant";
+    case PredictorKind::linear:
+      return "linear";
+    case PredictorKind::quadratic:
+      return "quadratic";
   }
   return "?";
 }

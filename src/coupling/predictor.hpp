@@ -18,7 +18,7 @@ PredictorKind parse_predictor(const std::string& text);
 /// 2 x_n - x_{n-1}, quadratic 3 x_n - 3 x_{n-1} + x_{n-2} for a constant step; lower order while
 /// the history is short.
 class Predictor {
-public:
+ public:
   explicit Predictor(PredictorKind kind) : kind_(kind) {}
   /// Records the accepted data at time t.
   void push(double time, const DataMap& values);
@@ -26,7 +26,7 @@ public:
   DataMap predict(double time) const;
   PredictorKind kind() const { return kind_; }
 
-private:
+ private:
   PredictorKind kind_;
   std::deque<std::pair<double, DataMap>> history_;  // newest first
 };

@@ -267,10 +267,8 @@ Analysis analyze(DesignData data, const AnalysisOptions& options) {
           Matrix::Zero(static_cast<Eigen::Index>(levels[p].size()), static_cast<Eigen::Index>(levels[q].size()))};
       Matrix count = Matrix::Zero(im.means.rows(), im.means.cols());
       for (Eigen::Index i = 0; i < obs.y.size(); ++i) {
-        const auto la =
-            static_cast<Eigen::Index>(level_index(levels[p], obs.natural(i, static_cast<Eigen::Index>(p))));
-        const auto lb =
-            static_cast<Eigen::Index>(level_index(levels[q], obs.natural(i, static_cast<Eigen::Index>(q))));
+        const auto la = static_cast<Eigen::Index>(level_index(levels[p], obs.natural(i, static_cast<Eigen::Index>(p))));
+        const auto lb = static_cast<Eigen::Index>(level_index(levels[q], obs.natural(i, static_cast<Eigen::Index>(q))));
         im.means(la, lb) += obs.y(i);
         count(la, lb) += 1.0;
       }
@@ -286,7 +284,8 @@ Analysis analyze(DesignData data, const AnalysisOptions& options) {
     std::vector<Eigen::Index> columns;
     const bool all = options.categorical.size() == 1 && options.categorical.front() == "all";
     for (std::size_t j = 0; j < names.size(); ++j) {
-      if (all || std::find(options.categorical.begin(), options.categorical.end(), names[j]) != options.categorical.end()) {
+      if (all ||
+          std::find(options.categorical.begin(), options.categorical.end(), names[j]) != options.categorical.end()) {
         chosen.push_back(names[j]);
         columns.push_back(static_cast<Eigen::Index>(j));
       }
@@ -298,7 +297,8 @@ Analysis analyze(DesignData data, const AnalysisOptions& options) {
       }
     }
     Matrix settings(obs.natural.rows(), static_cast<Eigen::Index>(columns.size()));
-    for (std::size_t c = 0; c < columns.size(); ++c) settings.col(static_cast<Eigen::Index>(c)) = obs.natural.col(columns[c]);
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      settings.col(static_cast<Eigen::Index>(c)) = obs.natural.col(columns[c]);
     a.glm = fit_general_linear_model(settings, obs.y, chosen);
   }
   if (options.sn)
@@ -442,9 +442,9 @@ nlohmann::json to_json(const Analysis& a) {
                          {"fitted_means", f.fitted_means},
                          {"effects", f.effects}});
     }
-    doc["general_linear_model"] = {{"n_obs", g.n_obs},        {"grand_mean", g.grand_mean}, {"r2", g.r2},
-                                   {"adj_r2", g.adj_r2},      {"s", g.s},                   {"anova", anova_json(g.anova)},
-                                   {"factors", factors}};
+    doc["general_linear_model"] = {
+        {"n_obs", g.n_obs}, {"grand_mean", g.grand_mean},   {"r2", g.r2},        {"adj_r2", g.adj_r2},
+        {"s", g.s},         {"anova", anova_json(g.anova)}, {"factors", factors}};
   }
   return doc;
 }

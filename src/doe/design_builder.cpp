@@ -15,16 +15,16 @@ namespace bfsi::doe {
 
 std::vector<std::string> design_types() {
   std::vector<std::string> types = {"full-factorial",
-          "general-factorial",
-          "fractional-factorial",
-          "plackett-burman",
-          "taguchi",
-          "ccd",
-          "box-behnken",
-          "lhs",
-          "lhs-maximin",
-          "sobol",
-          "halton"};
+                                    "general-factorial",
+                                    "fractional-factorial",
+                                    "plackett-burman",
+                                    "taguchi",
+                                    "ccd",
+                                    "box-behnken",
+                                    "lhs",
+                                    "lhs-maximin",
+                                    "sobol",
+                                    "halton"};
   for (const auto& t : sensitivity_design_types()) types.push_back(t);
   return types;
 }
@@ -70,9 +70,11 @@ Design build_design(const DesignSpec& spec) {
   for (const auto& t : sensitivity_design_types()) {
     if (type != t) continue;
     if (spec.options.replicates != 1 || spec.options.center_points != 0 || spec.options.randomize)
-      throw core::InputError(fmt::format("a {} design keeps its own run order: no replicates, centre points or randomisation", type));
+      throw core::InputError(
+          fmt::format("a {} design keeps its own run order: no replicates, centre points or randomisation", type));
     if (type == "sensitivity")
-      return saltelli_design(spec.factors, spec.distributions, runs("sensitivity"), spec.second_order, spec.options.seed);
+      return saltelli_design(spec.factors, spec.distributions, runs("sensitivity"), spec.second_order,
+                             spec.options.seed);
     if (type == "morris" || type == "morris-radial") {
       const MorrisOptions morris{type == "morris" ? MorrisScheme::trajectory : MorrisScheme::radial, runs("morris"),
                                  spec.levels, spec.options.seed};
@@ -83,8 +85,8 @@ Design build_design(const DesignSpec& spec) {
   }
   const auto types = design_types();
   const auto guess = core::closest_match(type, types);
-  throw core::InputError(fmt::format("unknown design type '{}': one of {}{}", type, fmt::join(types, ", "),
-                                     core::did_you_mean(guess)));
+  throw core::InputError(
+      fmt::format("unknown design type '{}': one of {}{}", type, fmt::join(types, ", "), core::did_you_mean(guess)));
 }
 
 }  // namespace bfsi::doe

@@ -20,7 +20,7 @@ struct DesignSpec {
   std::vector<int> columns;             ///< taguchi: column of each factor (1-based)
   std::size_t runs = 0;                 ///< plackett-burman (0: smallest), lhs, sobol, halton
   std::string ccd_variant = "circumscribed";
-  double alpha = 0.0;  ///< ccd axial distance (0: rotatable)
+  double alpha = 0.0;                       ///< ccd axial distance (0: rotatable)
   std::vector<Distribution> distributions;  ///< sensitivity, monte-carlo: one per factor (empty: uniform)
   bool second_order = false;                ///< sensitivity: also the BA_i blocks (S_ij)
   int levels = 4;                           ///< morris: levels p of the trajectory grid

@@ -48,7 +48,9 @@ double number(const std::string& text, const std::string& spec) {
 
 }  // namespace
 
-std::vector<std::string> distribution_kinds() { return {"uniform", "normal", "truncated-normal", "lognormal"}; }
+std::vector<std::string> distribution_kinds() {
+  return {"uniform", "normal", "truncated-normal", "lognormal"};
+}
 
 std::string to_string(DistributionKind kind) {
   return distribution_kinds()[static_cast<std::size_t>(kind)];
@@ -222,7 +224,7 @@ std::pair<std::string, Distribution> parse_distribution(const std::string& spec)
     throw core::InputError(fmt::format("distribution '{}': {} takes {} numbers ({})", spec, to_string(d.kind), want,
                                        d.kind == DistributionKind::uniform            ? "low:high"
                                        : d.kind == DistributionKind::truncated_normal ? "mean:sd:low:high"
-                                                                                       : "mean:sd"));
+                                                                                      : "mean:sd"));
   }
   if (d.kind == DistributionKind::uniform) {
     d.low = p[0];

@@ -20,7 +20,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 std::vector<double> levels_of(const Vector& column) {
   std::vector<double> levels(column.data(), column.data() + column.size());
   std::sort(levels.begin(), levels.end());
-  levels.erase(std::unique(levels.begin(), levels.end(), [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a)); }),
+  levels.erase(std::unique(levels.begin(), levels.end(),
+                           [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a)); }),
                levels.end());
   return levels;
 }
@@ -43,7 +44,8 @@ double residual_ss(const Matrix& x, const Vector& y, Vector* beta = nullptr) {
 
 }  // namespace
 
-GeneralLinearModel fit_general_linear_model(const Matrix& settings, const Vector& y, const std::vector<std::string>& names) {
+GeneralLinearModel fit_general_linear_model(const Matrix& settings, const Vector& y,
+                                            const std::vector<std::string>& names) {
   const Eigen::Index n = y.size();
   const auto k = static_cast<std::size_t>(settings.cols());
   if (names.size() != k) throw core::LogicError("fit_general_linear_model: one name per factor column");
@@ -58,7 +60,8 @@ GeneralLinearModel fit_general_linear_model(const Matrix& settings, const Vector
     f.name = names[j];
     f.levels = levels_of(settings.col(static_cast<Eigen::Index>(j)));
     if (f.levels.size() < 2) {
-      throw core::InputError(fmt::format("categorical factor '{}' has a single level: it cannot explain anything", f.name));
+      throw core::InputError(
+          fmt::format("categorical factor '{}' has a single level: it cannot explain anything", f.name));
     }
     f.counts.assign(f.levels.size(), 0);
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -70,9 +73,10 @@ GeneralLinearModel fit_general_linear_model(const Matrix& settings, const Vector
     glm.factors.push_back(std::move(f));
   }
   if (n <= p) {
-    throw core::InputError(fmt::format("general linear model: {} observations for {} parameters: no residual left; "
-                                       "add repeats or use fewer factors",
-                                       n, p));
+    throw core::InputError(
+        fmt::format("general linear model: {} observations for {} parameters: no residual left; "
+                    "add repeats or use fewer factors",
+                    n, p));
   }
   Matrix x = Matrix::Zero(n, p);
   x.col(0).setOnes();

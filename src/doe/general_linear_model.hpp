@@ -35,6 +35,7 @@ struct GeneralLinearModel {
 /// a factor is the rise of the residual SS when its columns are left out (type III). `settings` holds
 /// the natural value of each factor per observation (rows). Throws core::InputError when a factor
 /// has one level or the model has no residual degree of freedom left for its terms to be estimated.
-GeneralLinearModel fit_general_linear_model(const Matrix& settings, const Vector& y, const std::vector<std::string>& names);
+GeneralLinearModel fit_general_linear_model(const Matrix& settings, const Vector& y,
+                                            const std::vector<std::string>& names);
 
 }  // namespace bfsi::doe

@@ -47,8 +47,7 @@ std::size_t resolve_factor(const std::string& token, const std::vector<std::stri
   }
   const auto guess = core::closest_match(token, names);
   throw core::InputError(fmt::format("model '{}': '{}' is not a factor (factors: {}){}", spec, token,
-                                     fmt::join(names, ", "),
-                                     core::did_you_mean(guess)));
+                                     fmt::join(names, ", "), core::did_you_mean(guess)));
 }
 
 }  // namespace

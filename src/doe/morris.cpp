@@ -15,7 +15,9 @@ namespace bfsi::doe {
 namespace {
 
 using Index = Eigen::Index;
-Index ix(std::size_t i) { return static_cast<Index>(i); }
+Index ix(std::size_t i) {
+  return static_cast<Index>(i);
+}
 
 // The single column in which rows r and s differ, or -1 (none or several).
 int changed_column(const Matrix& points, Index r, Index s, double tolerance) {
@@ -48,7 +50,9 @@ bool is_scheme(const Matrix& points, MorrisScheme scheme, double tolerance) {
 
 }  // namespace
 
-std::string to_string(MorrisScheme scheme) { return scheme == MorrisScheme::trajectory ? "trajectory" : "radial"; }
+std::string to_string(MorrisScheme scheme) {
+  return scheme == MorrisScheme::trajectory ? "trajectory" : "radial";
+}
 
 Matrix morris_design(std::size_t k, const MorrisOptions& options) {
   if (k == 0) throw core::InputError("a Morris design needs at least one factor");
@@ -68,7 +72,8 @@ Matrix morris_design(std::size_t k, const MorrisOptions& options) {
     return out;
   }
   const int p = options.levels;
-  if (p < 2 || p % 2 != 0 || p > 100) throw core::InputError(fmt::format("Morris levels must be even, 2..100, not {}", p));
+  if (p < 2 || p % 2 != 0 || p > 100)
+    throw core::InputError(fmt::format("Morris levels must be even, 2..100, not {}", p));
   const double delta = p / (2.0 * (p - 1));
   std::mt19937_64 engine(options.seed);
   for (std::size_t t = 0; t < r; ++t) {
@@ -97,8 +102,9 @@ MorrisScheme detect_morris_scheme(const Matrix& points, double tolerance) {
   }
   if (is_scheme(points, MorrisScheme::trajectory, tolerance)) return MorrisScheme::trajectory;
   if (is_scheme(points, MorrisScheme::radial, tolerance)) return MorrisScheme::radial;
-  throw core::InputError("the runs are not a Morris design: in each block of k + 1 runs every run must change one "
-                         "factor (from the run before it, or from the block's first run)");
+  throw core::InputError(
+      "the runs are not a Morris design: in each block of k + 1 runs every run must change one "
+      "factor (from the run before it, or from the block's first run)");
 }
 
 MorrisResult morris_effects(const Matrix& unit, const Vector& y, std::vector<std::string> factors,

@@ -33,10 +33,10 @@ Matrix morris_design(std::size_t n_factors, const MorrisOptions& options);
 /// mu, mu* and sigma of one factor's elementary effects EE_i = (f(x + e_i d) - f(x)) / d, d in units of
 /// the factor's range (so effects of all factors compare in units of the response).
 struct MorrisEffect {
-  double mu = 0.0;       ///< mean of EE (Morris 1991)
-  Estimate mu_star;      ///< mean of |EE| (Campolongo et al. 2007), bootstrap interval over the blocks
-  double sigma = 0.0;    ///< standard deviation of EE (n - 1)
-  std::size_t n = 0;     ///< effects used
+  double mu = 0.0;     ///< mean of EE (Morris 1991)
+  Estimate mu_star;    ///< mean of |EE| (Campolongo et al. 2007), bootstrap interval over the blocks
+  double sigma = 0.0;  ///< standard deviation of EE (n - 1)
+  std::size_t n = 0;   ///< effects used
 };
 
 /// The screening of one response.

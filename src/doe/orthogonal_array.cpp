@@ -160,8 +160,8 @@ OrthogonalArray taguchi_array(const std::string& name) {
   }
   const auto names = taguchi_array_names();
   const auto guess = core::closest_match(name, names);
-  throw core::InputError(fmt::format("unknown Taguchi array '{}': one of {}{}", name, fmt::join(names, ", "),
-                                     core::did_you_mean(guess)));
+  throw core::InputError(
+      fmt::format("unknown Taguchi array '{}': one of {}{}", name, fmt::join(names, ", "), core::did_you_mean(guess)));
 }
 
 OrthogonalArray plackett_burman_array(std::size_t n_runs) {

@@ -25,7 +25,9 @@ std::string interval(const Estimate& e) {
   return e.low == e.high ? "" : fmt::format("[{}, {}]", cell(e.low, 3), cell(e.high, 3));
 }
 
-bool inside(const Estimate& sampled, double value) { return sampled.low - 1e-12 <= value && value <= sampled.high + 1e-12; }
+bool inside(const Estimate& sampled, double value) {
+  return sampled.low - 1e-12 <= value && value <= sampled.high + 1e-12;
+}
 
 }  // namespace
 
@@ -38,15 +40,16 @@ SensitivityMethod parse_sensitivity_method(const std::string& text) {
 }
 
 SensitivityResult analyze_sensitivity(const Matrix& coded, const Vector& y, const std::vector<std::string>& factors,
-                                      const std::string& response, SensitivityMethod method, const SobolOptions& options,
-                                      const std::vector<Limit>& limits) {
+                                      const std::string& response, SensitivityMethod method,
+                                      const SobolOptions& options, const std::vector<Limit>& limits) {
   SensitivityResult result;
   result.response = response;
   const auto layout = detect_saltelli_layout(coded);
   if (method == SensitivityMethod::sobol && !layout) {
-    throw core::InputError(fmt::format("{} runs over {} factors are not a Saltelli sample (design 'sensitivity'): "
-                                       "N (k + 2) or N (2k + 2) runs with the A, B, AB_i blocks",
-                                       coded.rows(), coded.cols()));
+    throw core::InputError(
+        fmt::format("{} runs over {} factors are not a Saltelli sample (design 'sensitivity'): "
+                    "N (k + 2) or N (2k + 2) runs with the A, B, AB_i blocks",
+                    coded.rows(), coded.cols()));
   }
   if ((method == SensitivityMethod::automatic || method == SensitivityMethod::sobol) && layout) {
     result.sobol = sobol_indices(*layout, y, factors, options);
@@ -89,12 +92,13 @@ RunTable read_run_table(const io::CsvTable& table) {
       out.factors.push_back(name.substr(0, name.size() - 6));
   }
   if (out.factors.empty())
-    throw core::InputError(fmt::format("{}: no factor columns (NAME with NAME_coded, as a design or campaign writes)",
-                                       table.source()));
+    throw core::InputError(
+        fmt::format("{}: no factor columns (NAME with NAME_coded, as a design or campaign writes)", table.source()));
   out.coded.resize(static_cast<Eigen::Index>(table.n_rows()), static_cast<Eigen::Index>(out.factors.size()));
   for (std::size_t j = 0; j < out.factors.size(); ++j) {
     const auto values = table.numbers(out.factors[j] + "_coded");
-    for (std::size_t i = 0; i < values.size(); ++i) out.coded(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = values[i];
+    for (std::size_t i = 0; i < values.size(); ++i)
+      out.coded(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = values[i];
   }
   return out;
 }
@@ -112,7 +116,8 @@ Vector response_column(const io::CsvTable& table, const std::string& name) {
     if (!(t.empty() || t == "nan" || t == "NA")) {
       const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
       if (ec != std::errc() || end != t.data() + t.size())
-        throw core::InputError(fmt::format("{}: row {}: column '{}': '{}' is not a number", table.source(), r + 2, name, t));
+        throw core::InputError(
+            fmt::format("{}: row {}: column '{}': '{}' is not a number", table.source(), r + 2, name, t));
     }
     y(static_cast<Eigen::Index>(r)) = value;
   }
@@ -120,8 +125,8 @@ Vector response_column(const io::CsvTable& table, const std::string& name) {
 }
 
 nlohmann::json to_json(const SobolIndices& s) {
-  nlohmann::json doc = {{"method", "sobol"},      {"n_base", s.n_base},         {"n_used", s.n_used},
-                        {"n_runs", s.n_runs},     {"mean", s.mean},             {"variance", s.variance},
+  nlohmann::json doc = {{"method", "sobol"},          {"n_base", s.n_base},      {"n_used", s.n_used},
+                        {"n_runs", s.n_runs},         {"mean", s.mean},          {"variance", s.variance},
                         {"confidence", s.confidence}, {"bootstrap", s.bootstrap}};
   doc["indices"] = nlohmann::json::array();
   for (std::size_t i = 0; i < s.factors.size(); ++i) {
@@ -141,8 +146,11 @@ nlohmann::json to_json(const SobolIndices& s) {
 }
 
 nlohmann::json to_json(const MorrisResult& r) {
-  nlohmann::json doc = {{"method", "morris"}, {"scheme", to_string(r.scheme)}, {"repetitions", r.repetitions},
-                        {"n_runs", r.n_runs}, {"confidence", r.confidence}};
+  nlohmann::json doc = {{"method", "morris"},
+                        {"scheme", to_string(r.scheme)},
+                        {"repetitions", r.repetitions},
+                        {"n_runs", r.n_runs},
+                        {"confidence", r.confidence}};
   doc["effects"] = nlohmann::json::array();
   for (std::size_t i = 0; i < r.factors.size(); ++i) {
     const auto& e = r.effects[i];
@@ -157,14 +165,10 @@ nlohmann::json to_json(const MorrisResult& r) {
 }
 
 nlohmann::json to_json(const UncertaintySummary& s) {
-  nlohmann::json doc = {{"n", s.n},
-                        {"n_failed", s.n_failed},
-                        {"mean", s.mean},
-                        {"mean_interval", {s.mean_interval.low, s.mean_interval.high}},
-                        {"sd", s.sd},
-                        {"min", s.min},
-                        {"max", s.max},
-                        {"confidence", s.confidence}};
+  nlohmann::json doc = {{"n", s.n},       {"n_failed", s.n_failed},
+                        {"mean", s.mean}, {"mean_interval", {s.mean_interval.low, s.mean_interval.high}},
+                        {"sd", s.sd},     {"min", s.min},
+                        {"max", s.max},   {"confidence", s.confidence}};
   doc["quantiles"] = nlohmann::json::array();
   for (const auto& [p, v] : s.quantiles) doc["quantiles"].push_back({{"p", p}, {"value", v}});
   doc["exceedances"] = nlohmann::json::array();
@@ -186,10 +190,10 @@ nlohmann::json to_json(const SensitivityResult& r) {
 }
 
 std::string to_text(const SobolIndices& s) {
-  std::string text = fmt::format("Sobol' indices: N = {} base points ({} used), {} runs; mean {}, variance {}; "
-                                 "{:.0f}% bootstrap intervals ({} resamples)\n",
-                                 s.n_base, s.n_used, s.n_runs, cell(s.mean), cell(s.variance), 100 * s.confidence,
-                                 s.bootstrap);
+  std::string text = fmt::format(
+      "Sobol' indices: N = {} base points ({} used), {} runs; mean {}, variance {}; "
+      "{:.0f}% bootstrap intervals ({} resamples)\n",
+      s.n_base, s.n_used, s.n_runs, cell(s.mean), cell(s.variance), 100 * s.confidence, s.bootstrap);
   TextTable table({"factor", "S_i", "interval", "S_Ti", "interval", "S_Ti - S_i"});
   for (std::size_t i = 0; i < s.factors.size(); ++i) {
     table.row({s.factors[i], cell(s.first[i].value, 4), interval(s.first[i]), cell(s.total[i].value, 4),
@@ -200,7 +204,8 @@ std::string to_text(const SobolIndices& s) {
   text += table.str() + fmt::format("sum of S_i = {} (1 for an additive response)\n", cell(sum, 4));
   if (!s.second.empty()) {
     TextTable pairs({"pair", "S_ij", "interval"});
-    for (const auto& p : s.second) pairs.row({s.factors[p.i] + ":" + s.factors[p.j], cell(p.index.value, 4), interval(p.index)});
+    for (const auto& p : s.second)
+      pairs.row({s.factors[p.i] + ":" + s.factors[p.j], cell(p.index.value, 4), interval(p.index)});
     text += pairs.str();
   }
   return text;
@@ -219,10 +224,10 @@ std::string to_text(const MorrisResult& r) {
 }
 
 std::string to_text(const UncertaintySummary& s) {
-  std::string text = fmt::format("{}: {} samples{}; mean {} ({:.0f}% interval [{}, {}]), sd {}, min {}, max {}\n",
-                                 s.response, s.n, s.n_failed ? fmt::format(" ({} failed, left out)", s.n_failed) : "",
-                                 cell(s.mean), 100 * s.confidence, cell(s.mean_interval.low), cell(s.mean_interval.high),
-                                 cell(s.sd), cell(s.min), cell(s.max));
+  std::string text =
+      fmt::format("{}: {} samples{}; mean {} ({:.0f}% interval [{}, {}]), sd {}, min {}, max {}\n", s.response, s.n,
+                  s.n_failed ? fmt::format(" ({} failed, left out)", s.n_failed) : "", cell(s.mean), 100 * s.confidence,
+                  cell(s.mean_interval.low), cell(s.mean_interval.high), cell(s.sd), cell(s.min), cell(s.max));
   std::vector<std::string> header = {"quantile"}, row = {s.response};
   for (const auto& [p, v] : s.quantiles) {
     header.push_back(fmt::format("{}%", 100 * p));
@@ -250,18 +255,22 @@ std::string to_text(const SensitivityResult& r) {
 std::string comparison_text(const SobolIndices& analytic, const SobolIndices& sampled) {
   TextTable table({"index", "analytic", "sampled", "interval", "difference", "in interval"});
   auto add = [&](const std::string& name, double exact, const Estimate& e) {
-    table.row({name, cell(exact, 4), cell(e.value, 4), interval(e), cell(e.value - exact, 2), inside(e, exact) ? "yes" : "no"});
+    table.row({name, cell(exact, 4), cell(e.value, 4), interval(e), cell(e.value - exact, 2),
+               inside(e, exact) ? "yes" : "no"});
   };
-  for (std::size_t i = 0; i < analytic.factors.size(); ++i) add("S_" + analytic.factors[i], analytic.first[i].value, sampled.first[i]);
-  for (std::size_t i = 0; i < analytic.factors.size(); ++i) add("ST_" + analytic.factors[i], analytic.total[i].value, sampled.total[i]);
+  for (std::size_t i = 0; i < analytic.factors.size(); ++i)
+    add("S_" + analytic.factors[i], analytic.first[i].value, sampled.first[i]);
+  for (std::size_t i = 0; i < analytic.factors.size(); ++i)
+    add("ST_" + analytic.factors[i], analytic.total[i].value, sampled.total[i]);
   for (std::size_t p = 0; p < analytic.second.size() && p < sampled.second.size(); ++p) {
     const auto& a = analytic.second[p];
     add("S_" + analytic.factors[a.i] + ":" + analytic.factors[a.j], a.index.value, sampled.second[p].index);
   }
-  return fmt::format("Analytic (Legendre expansion of the coefficients, factors uniform on their ranges) against sampled "
-                     "(N = {}, {} evaluations)\nmean {} against {}, variance {} against {}\n",
-                     sampled.n_base, sampled.n_runs, cell(analytic.mean), cell(sampled.mean), cell(analytic.variance),
-                     cell(sampled.variance)) +
+  return fmt::format(
+             "Analytic (Legendre expansion of the coefficients, factors uniform on their ranges) against sampled "
+             "(N = {}, {} evaluations)\nmean {} against {}, variance {} against {}\n",
+             sampled.n_base, sampled.n_runs, cell(analytic.mean), cell(sampled.mean), cell(analytic.variance),
+             cell(sampled.variance)) +
          table.str();
 }
 

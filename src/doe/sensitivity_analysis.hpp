@@ -36,8 +36,8 @@ struct SensitivityResult {
 /// Sobol' indices of a Saltelli sample (and the statistics of its A and B runs), Morris effects of a Morris
 /// design, else the statistics of the sample. Throws core::InputError when the method does not fit the runs.
 SensitivityResult analyze_sensitivity(const Matrix& coded, const Vector& y, const std::vector<std::string>& factors,
-                                      const std::string& response, SensitivityMethod method, const SobolOptions& options,
-                                      const std::vector<Limit>& limits);
+                                      const std::string& response, SensitivityMethod method,
+                                      const SobolOptions& options, const std::vector<Limit>& limits);
 
 /// The factor columns (NAME with NAME_coded) of a table and its coded values; failed runs' empty response
 /// cells become NaN in response_column().

@@ -22,7 +22,8 @@ Design from_unit(std::string type, std::vector<Factor> factors, const Matrix& un
   const Matrix natural = to_natural(unit, distributions);
   Matrix coded(natural.rows(), natural.cols());
   for (Eigen::Index j = 0; j < natural.cols(); ++j) {
-    for (Eigen::Index i = 0; i < natural.rows(); ++i) coded(i, j) = factors[static_cast<std::size_t>(j)].to_coded(natural(i, j));
+    for (Eigen::Index i = 0; i < natural.rows(); ++i)
+      coded(i, j) = factors[static_cast<std::size_t>(j)].to_coded(natural(i, j));
   }
   return finish_design(std::move(type), std::move(factors), coded, std::move(point_type), DesignOptions{}, &natural);
 }
@@ -59,8 +60,9 @@ Design saltelli_design(std::vector<Factor> factors, const std::vector<Distributi
   std::vector<std::string> types;
   for (std::size_t r = 0; r < layout.n_runs(); ++r) types.push_back(layout.block_name(r));
   Design design = from_unit("sensitivity", std::move(factors), saltelli_sample(layout, seed), dists, std::move(types));
-  design.notes.push_back(fmt::format("Saltelli sample: N = {} base points, {} runs (A, B, AB_i{}), scrambled Sobol' seed {}",
-                                     n_base, layout.n_runs(), second_order ? ", BA_i" : "", seed));
+  design.notes.push_back(
+      fmt::format("Saltelli sample: N = {} base points, {} runs (A, B, AB_i{}), scrambled Sobol' seed {}", n_base,
+                  layout.n_runs(), second_order ? ", BA_i" : "", seed));
   if ((n_base & (n_base - 1)) != 0) design.notes.push_back("N is not a power of 2: the Sobol' points are not balanced");
   note_distributions(design, dists);
   return design;

@@ -18,7 +18,9 @@ namespace {
 
 using Index = Eigen::Index;
 
-Index ix(std::size_t i) { return static_cast<Index>(i); }
+Index ix(std::size_t i) {
+  return static_cast<Index>(i);
+}
 
 // A random scramble of the 32 leading bits: masks[b] says which input bits feed output bit b (bit 31 = the
 // most significant; lower-triangular: only bits at or above b, with b itself always), then a shift.
@@ -77,7 +79,8 @@ double empirical_quantile(std::vector<double> values, double p) {
 }
 
 Matrix scrambled_sobol(std::size_t n, std::size_t dim, std::uint64_t seed) {
-  if (dim == 0 || dim > 3000) throw core::InputError(fmt::format("a Sobol' sample needs 1..3000 dimensions, not {}", dim));
+  if (dim == 0 || dim > 3000)
+    throw core::InputError(fmt::format("a Sobol' sample needs 1..3000 dimensions, not {}", dim));
   boost::random::sobol engine(dim);
   std::mt19937_64 random(seed);
   std::vector<Scramble> scrambles;
@@ -131,7 +134,8 @@ std::optional<SaltelliLayout> detect_saltelli_layout(const Matrix& points, doubl
     if (rows % blocks != 0 || rows / blocks < 2) continue;
     SaltelliLayout layout{rows / blocks, k, second};
     auto same = [&](std::size_t r, std::size_t s, std::size_t col) {
-      return std::abs(points(ix(r), ix(col)) - points(ix(s), ix(col))) <= tolerance * (1.0 + std::abs(points(ix(s), ix(col))));
+      return std::abs(points(ix(r), ix(col)) - points(ix(s), ix(col))) <=
+             tolerance * (1.0 + std::abs(points(ix(s), ix(col))));
     };
     bool ok = true;
     for (std::size_t i = 0; i < k && ok; ++i) {
@@ -183,7 +187,8 @@ SobolIndices sobol_indices(const SaltelliLayout& layout, const Vector& y, std::v
     if (finite) kept.push_back(j);
   }
   if (kept.size() < 2)
-    throw core::InputError(fmt::format("only {} of {} base points of the Saltelli sample have every run", kept.size(), n));
+    throw core::InputError(
+        fmt::format("only {} of {} base points of the Saltelli sample have every run", kept.size(), n));
   auto block = [&](std::size_t first_row) {
     Vector out(ix(kept.size()));
     for (std::size_t m = 0; m < kept.size(); ++m) out(ix(m)) = y(ix(first_row + kept[m]));
@@ -207,7 +212,8 @@ SobolIndices sobol_indices(const SaltelliLayout& layout, const Vector& y, std::v
     if (layout.second_order) {
       for (std::size_t i = 0; i < k; ++i) {
         for (std::size_t j = i + 1; j < k; ++j)
-          p.second.push_back(closed_pair_variance(p.variance, f_ba[i], f_ab[j], rows) / p.variance - p.first[i] - p.first[j]);
+          p.second.push_back(closed_pair_variance(p.variance, f_ba[i], f_ab[j], rows) / p.variance - p.first[i] -
+                             p.first[j]);
       }
     }
     return p;

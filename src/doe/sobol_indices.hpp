@@ -63,13 +63,13 @@ struct PairIndex {
 /// Sobol' indices of one response.
 struct SobolIndices {
   std::vector<std::string> factors;
-  std::size_t n_base = 0;      ///< N of the sample
-  std::size_t n_used = 0;      ///< base points whose runs all succeeded
-  std::size_t n_runs = 0;      ///< model evaluations
-  double mean = 0.0;           ///< of f(A) and f(B)
-  double variance = 0.0;       ///< V(Y) of f(A) and f(B)
-  std::vector<Estimate> first;  ///< S_i
-  std::vector<Estimate> total;  ///< S_Ti
+  std::size_t n_base = 0;         ///< N of the sample
+  std::size_t n_used = 0;         ///< base points whose runs all succeeded
+  std::size_t n_runs = 0;         ///< model evaluations
+  double mean = 0.0;              ///< of f(A) and f(B)
+  double variance = 0.0;          ///< V(Y) of f(A) and f(B)
+  std::vector<Estimate> first;    ///< S_i
+  std::vector<Estimate> total;    ///< S_Ti
   std::vector<PairIndex> second;  ///< S_ij, with second order
   double confidence = 0.95;
   std::size_t bootstrap = 0;

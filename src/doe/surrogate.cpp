@@ -114,8 +114,7 @@ Vector parse_point(const std::string& spec, const std::vector<Factor>& factors, 
     if (index == factors.size()) {
       const auto guess = core::closest_match(name, names);
       throw core::InputError(fmt::format("point '{}': '{}' is not a factor (factors: {}){}", spec, name,
-                                         fmt::join(names, ", "),
-                                         core::did_you_mean(guess)));
+                                         fmt::join(names, ", "), core::did_you_mean(guess)));
     }
     double value = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);

@@ -41,7 +41,9 @@ Matrix to_natural(const Matrix& unit, const std::vector<Distribution>& distribut
   return natural;
 }
 
-std::string Limit::text() const { return fmt::format("{} {} {}", response, above ? ">" : "<", core::format_number(value)); }
+std::string Limit::text() const {
+  return fmt::format("{} {} {}", response, above ? ">" : "<", core::format_number(value));
+}
 
 Limit parse_limit(const std::string& spec) {
   const auto at = spec.find_first_of("<>");
@@ -68,7 +70,8 @@ Exceedance exceedance(const std::vector<double>& y, const Limit& limit, double c
   if (e.n == 0) throw core::InputError(fmt::format("no finite values of {} for the limit", limit.response));
   const double x = static_cast<double>(e.count), n = static_cast<double>(e.n), alpha = 1.0 - confidence;
   e.probability.value = x / n;
-  e.probability.low = e.count == 0 ? 0.0 : boost::math::quantile(boost::math::beta_distribution<>(x, n - x + 1.0), alpha / 2);
+  e.probability.low =
+      e.count == 0 ? 0.0 : boost::math::quantile(boost::math::beta_distribution<>(x, n - x + 1.0), alpha / 2);
   e.probability.high =
       e.count == e.n ? 1.0 : boost::math::quantile(boost::math::beta_distribution<>(x + 1.0, n - x), 1.0 - alpha / 2);
   return e;
@@ -92,7 +95,8 @@ UncertaintySummary summarize(const std::string& response, const std::vector<doub
   double ss = 0.0;
   for (double v : finite) ss += (v - s.mean) * (v - s.mean);
   s.sd = std::sqrt(ss / static_cast<double>(s.n - 1));
-  const double t = boost::math::quantile(boost::math::students_t(static_cast<double>(s.n - 1)), 0.5 * (1.0 + confidence));
+  const double t =
+      boost::math::quantile(boost::math::students_t(static_cast<double>(s.n - 1)), 0.5 * (1.0 + confidence));
   const double half = t * s.sd / std::sqrt(static_cast<double>(s.n));
   s.mean_interval = {s.mean, s.mean - half, s.mean + half};
   s.min = *std::min_element(finite.begin(), finite.end());
@@ -122,7 +126,8 @@ std::string to_string(SamplingMethod method) {
 SamplingMethod parse_sampling_method(const std::string& text) {
   if (text == "mc" || text == "monte-carlo") return SamplingMethod::monte_carlo;
   if (text == "qmc" || text == "quasi-monte-carlo") return SamplingMethod::quasi_monte_carlo;
-  throw core::InputError(fmt::format("unknown sampling method '{}': monte-carlo (mc) or quasi-monte-carlo (qmc)", text));
+  throw core::InputError(
+      fmt::format("unknown sampling method '{}': monte-carlo (mc) or quasi-monte-carlo (qmc)", text));
 }
 
 }  // namespace bfsi::doe

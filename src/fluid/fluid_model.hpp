@@ -22,16 +22,16 @@ struct BodyState {
 
 /// The shape and motion of one strip, inertial frame.
 struct StripState {
-  double width = 0.0;              ///< m
-  std::vector<double> stations;    ///< arc length from the root (m)
-  std::vector<Vector2> positions;  ///< of the stations (m)
-  std::vector<Vector2> velocities; ///< of the stations, relative to still air on top of the flight (m/s)
+  double width = 0.0;               ///< m
+  std::vector<double> stations;     ///< arc length from the root (m)
+  std::vector<Vector2> positions;   ///< of the stations (m)
+  std::vector<Vector2> velocities;  ///< of the stations, relative to still air on top of the flight (m/s)
 };
 
 /// Loads of one fluid solve.
 struct FluidLoads {
-  Vector2 body_force = Vector2::Zero();  ///< on the body alone, inertial frame (N)
-  double body_moment = 0.0;              ///< on the body alone, about the CG, +Z (N m)
+  Vector2 body_force = Vector2::Zero();      ///< on the body alone, inertial frame (N)
+  double body_moment = 0.0;                  ///< on the body alone, about the CG, +Z (N m)
   std::vector<std::vector<Vector2>> strips;  ///< per strip, load per unit length at its stations (N/m)
   // Diagnostics of the body alone, body axes: axial (aft positive), normal (up), moment about the CG.
   double incidence = 0.0;  ///< rad
@@ -43,7 +43,7 @@ struct FluidLoads {
 /// A fluid model. solve() may be called again and again for the same step (strong coupling);
 /// accept() commits the step, for models with a state of their own.
 class FluidModel {
-public:
+ public:
   virtual ~FluidModel() = default;
   virtual std::string name() const = 0;
   virtual FluidLoads solve(double time, double dt, const BodyState& body, const std::vector<StripState>& strips) = 0;
@@ -54,6 +54,8 @@ public:
 };
 
 /// Velocity of still air relative to the body's flight, inertial frame: (-V, 0).
-inline Vector2 free_stream(double speed) { return {-speed, 0.0}; }
+inline Vector2 free_stream(double speed) {
+  return {-speed, 0.0};
+}
 
 }  // namespace bfsi::fluid

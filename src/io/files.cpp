@@ -3,11 +3,11 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
 #include <atomic>
 #include <charconv>
 #include <cmath>
 #include <sstream>
-#include <unistd.h>
 
 #include "core/error.hpp"
 #include "core/strings.hpp"
@@ -72,8 +72,8 @@ CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string>
 
 void CsvWriter::row(const std::vector<double>& values) {
   if (values.size() != columns_.size()) {
-    throw core::LogicError(fmt::format("{}: row of {} values for {} columns", path_.string(), values.size(),
-                                       columns_.size()));
+    throw core::LogicError(
+        fmt::format("{}: row of {} values for {} columns", path_.string(), values.size(), columns_.size()));
   }
   for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << core::format_number(values[i]);
   out_ << '\n';
@@ -149,8 +149,8 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
       continue;
     }
     if (fields.size() != table.header_.size()) {
-      throw core::InputError(fmt::format("{}:{}: {} fields, the header has {}", source, number, fields.size(),
-                                         table.header_.size()));
+      throw core::InputError(
+          fmt::format("{}:{}: {} fields, the header has {}", source, number, fields.size(), table.header_.size()));
     }
     table.rows_.push_back(std::move(fields));
     table.lines_.push_back(number);
@@ -167,8 +167,7 @@ std::size_t CsvTable::column(const std::string& name) const {
   const auto it = std::find(header_.begin(), header_.end(), name);
   if (it != header_.end()) return static_cast<std::size_t>(it - header_.begin());
   const auto guess = core::closest_match(name, header_);
-  throw core::InputError(fmt::format("{}: no column '{}'{}", source_, name,
-                                     core::did_you_mean(guess)));
+  throw core::InputError(fmt::format("{}: no column '{}'{}", source_, name, core::did_you_mean(guess)));
 }
 
 std::vector<double> CsvTable::numbers(const std::string& name) const {
@@ -180,8 +179,8 @@ std::vector<double> CsvTable::numbers(const std::string& name) const {
     double value = 0.0;
     const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() || !std::isfinite(value)) {
-      throw core::InputError(fmt::format("{}:{}: column '{}': '{}' is not a finite number", source_, lines_[r], name,
-                                         text));
+      throw core::InputError(
+          fmt::format("{}:{}: column '{}': '{}' is not a finite number", source_, lines_[r], name, text));
     }
     values.push_back(value);
   }

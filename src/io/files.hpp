@@ -23,7 +23,7 @@ nlohmann::json read_json(const std::filesystem::path& path);
 /// Appends rows to a CSV file as a run goes, flushing each row, so that a run that stops early keeps
 /// every row it wrote and a reader can follow it (history.csv).
 class CsvWriter {
-public:
+ public:
   CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns);
   /// With `append`, rows go after the existing ones of a non-empty file (a continued run) and no header
   /// is written again.
@@ -32,7 +32,7 @@ public:
   std::size_t n_columns() const { return columns_.size(); }
   const std::filesystem::path& path() const { return path_; }
 
-private:
+ private:
   std::filesystem::path path_;
   std::vector<std::string> columns_;
   std::ofstream out_;
@@ -40,7 +40,7 @@ private:
 
 /// A table read from a CSV file: a header row and cells kept as text, with numeric access.
 class CsvTable {
-public:
+ public:
   /// Parses a CSV file with a header (comma separated; '#' lines are comments; quotes allowed).
   /// Throws core::InputError naming the file, the line and what is wrong.
   static CsvTable read(const std::filesystem::path& path);
@@ -64,7 +64,7 @@ public:
   /// The table as CSV text.
   std::string to_csv() const;
 
-private:
+ private:
   std::vector<std::string> header_;
   std::vector<std::vector<std::string>> rows_;
   std::vector<int> lines_;

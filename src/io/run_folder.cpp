@@ -18,8 +18,12 @@ std::atomic<ExistingRun> g_policy{ExistingRun::replace};
 
 }  // namespace
 
-void set_existing_run_policy(ExistingRun policy) { g_policy = policy; }
-ExistingRun existing_run_policy() { return g_policy; }
+void set_existing_run_policy(ExistingRun policy) {
+  g_policy = policy;
+}
+ExistingRun existing_run_policy() {
+  return g_policy;
+}
 
 bool holds_run(const std::filesystem::path& root) {
   std::error_code ec;
@@ -29,7 +33,8 @@ bool holds_run(const std::filesystem::path& root) {
 void check_run_folder(const std::filesystem::path& root, ExistingRun policy) {
   std::error_code ec;
   if (std::filesystem::exists(root, ec) && !std::filesystem::is_directory(root, ec)) {
-    throw core::InputError(fmt::format("{}: the run folder is a file; choose another folder with --out DIR", root.string()));
+    throw core::InputError(
+        fmt::format("{}: the run folder is a file; choose another folder with --out DIR", root.string()));
   }
   if (policy == ExistingRun::refuse && holds_run(root)) {
     throw core::InputError(fmt::format(
@@ -39,13 +44,15 @@ void check_run_folder(const std::filesystem::path& root, ExistingRun policy) {
   }
 }
 
-RunFolder::RunFolder(std::filesystem::path root, const Case& resolved_case, ExistingRun policy) : root_(std::move(root)) {
+RunFolder::RunFolder(std::filesystem::path root, const Case& resolved_case, ExistingRun policy)
+    : root_(std::move(root)) {
   check_run_folder(root_, policy);
   std::error_code ec;
   // Only a folder that holds a bfsi run is removed: --force never deletes a folder of other files.
   if (policy == ExistingRun::replace && holds_run(root_)) {
     std::filesystem::remove_all(root_, ec);
-    if (ec) throw core::RuntimeError(fmt::format("{}: cannot remove the earlier run: {}", root_.string(), ec.message()));
+    if (ec)
+      throw core::RuntimeError(fmt::format("{}: cannot remove the earlier run: {}", root_.string(), ec.message()));
   }
   std::filesystem::create_directories(root_ / "plots", ec);
   if (ec) throw core::RuntimeError(fmt::format("{}: cannot create the run folder: {}", root_.string(), ec.message()));
@@ -53,7 +60,9 @@ RunFolder::RunFolder(std::filesystem::path root, const Case& resolved_case, Exis
   core::add_log_file(root_ / "log.txt");
 }
 
-RunFolder::~RunFolder() { core::close_log_file(); }
+RunFolder::~RunFolder() {
+  core::close_log_file();
+}
 
 std::filesystem::path default_run_folder(const std::filesystem::path& case_file, const std::string& out_override) {
   if (!out_override.empty()) return out_override;

@@ -34,7 +34,7 @@ void check_run_folder(const std::filesystem::path& root, ExistingRun policy = ex
 /// log.txt; destroying it stops the copy. Campaigns and studies, which resume by re-running only
 /// unfinished runs, empty an unfinished run's folder themselves before running it again.
 class RunFolder {
-public:
+ public:
   RunFolder(std::filesystem::path root, const Case& resolved_case, ExistingRun policy = existing_run_policy());
   ~RunFolder();
   RunFolder(const RunFolder&) = delete;
@@ -44,7 +44,7 @@ public:
   std::filesystem::path file(const std::string& name) const { return root_ / name; }
   std::filesystem::path plots() const { return root_ / "plots"; }
 
-private:
+ private:
   std::filesystem::path root_;
 };
 

@@ -24,13 +24,20 @@ using core::InputError;
 
 std::string to_string(ValueType type) {
   switch (type) {
-    case ValueType::boolean: return "boolean";
-    case ValueType::integer: return "integer";
-    case ValueType::real: return "real";
-    case ValueType::string: return "string";
-    case ValueType::real_array: return "array of reals";
-    case ValueType::string_array: return "array of strings";
-    case ValueType::table_array: return "array of tables";
+    case ValueType::boolean:
+      return "boolean";
+    case ValueType::integer:
+      return "integer";
+    case ValueType::real:
+      return "real";
+    case ValueType::string:
+      return "string";
+    case ValueType::real_array:
+      return "array of reals";
+    case ValueType::string_array:
+      return "array of strings";
+    case ValueType::table_array:
+      return "array of tables";
   }
   return "?";
 }
@@ -147,11 +154,15 @@ Schema::KeyBuilder Schema::add(const std::string& path, ValueType type, std::opt
   return KeyBuilder(keys_.back());
 }
 
-Schema::KeyBuilder Schema::add_bool(const std::string& path, bool value) { return add(path, ValueType::boolean, value); }
+Schema::KeyBuilder Schema::add_bool(const std::string& path, bool value) {
+  return add(path, ValueType::boolean, value);
+}
 Schema::KeyBuilder Schema::add_integer(const std::string& path, std::int64_t value) {
   return add(path, ValueType::integer, value);
 }
-Schema::KeyBuilder Schema::add_real(const std::string& path, double value) { return add(path, ValueType::real, value); }
+Schema::KeyBuilder Schema::add_real(const std::string& path, double value) {
+  return add(path, ValueType::real, value);
+}
 Schema::KeyBuilder Schema::add_string(const std::string& path, std::string value) {
   return add(path, ValueType::string, std::move(value));
 }
@@ -246,8 +257,10 @@ struct Reader {
         if (outside_range(spec, static_cast<double>(i->get()))) fail(node, spec, "out of range");
         return i->get();
       }
-      case ValueType::real: return number(node, spec);
-      case ValueType::string: return text(node, spec);
+      case ValueType::real:
+        return number(node, spec);
+      case ValueType::string:
+        return text(node, spec);
       case ValueType::real_array:
       case ValueType::string_array: {
         const auto* array = node.as_array();
@@ -262,7 +275,8 @@ struct Reader {
         for (const auto& element : *array) values.push_back(text(element, spec));
         return values;
       }
-      case ValueType::table_array: break;
+      case ValueType::table_array:
+        break;
     }
     throw core::LogicError("schema: convert called on a table array: " + spec.path);
   }
@@ -279,9 +293,8 @@ std::vector<std::string> all_names(const Schema& schema) {
 /// words bfsi spells out ("dt" is a time step).
 std::vector<std::string> key_words(const std::string& path) {
   static const std::map<std::string, std::vector<std::string>> abbreviations = {
-      {"dt", {"time", "step"}},   {"tend", {"end", "time"}}, {"tmax", {"end", "time"}},
-      {"nsteps", {"steps"}},      {"len", {"length"}},       {"rho", {"density"}},
-      {"ma", {"mach"}},
+      {"dt", {"time", "step"}}, {"tend", {"end", "time"}}, {"tmax", {"end", "time"}}, {"nsteps", {"steps"}},
+      {"len", {"length"}},      {"rho", {"density"}},      {"ma", {"mach"}},
   };
   std::vector<std::string> words;
   std::string word;
@@ -359,8 +372,8 @@ std::optional<std::string> suggest_key(const std::string& path, const std::vecto
     for (const auto& key : schema.keys()) names.push_back(key.path);
   }
   const auto guess = suggest_key(path, names, used);
-  throw InputError(fmt::format("{}: unknown {} '{}'{}", location, is_table ? "section" : "key", path,
-                               core::did_you_mean(guess)));
+  throw InputError(
+      fmt::format("{}: unknown {} '{}'{}", location, is_table ? "section" : "key", path, core::did_you_mean(guess)));
 }
 
 /// The sections of the keys set so far, for suggest_key.
@@ -391,7 +404,8 @@ namespace {
 
 void read_table(const Schema& schema, const std::string& source, const toml::table& table, const std::string& prefix,
                 std::map<std::string, Value>& values, std::map<std::string, std::vector<Case>>& tables,
-                std::map<std::string, int>& lines, const std::function<Case(const Schema&, const toml::table&)>& nested) {
+                std::map<std::string, int>& lines,
+                const std::function<Case(const Schema&, const toml::table&)>& nested) {
   const Reader reader{source};
   for (const auto& [name, node] : table) {
     const std::string path = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
@@ -407,15 +421,15 @@ void read_table(const Schema& schema, const std::string& source, const toml::tab
     if (spec->type == ValueType::table_array) {
       const auto* array = node.as_array();
       if (array == nullptr || !array->is_array_of_tables()) {
-        throw InputError(fmt::format("{}: {}: expected an array of tables ([[{}]] blocks)", where(source, node), path,
-                                     path));
+        throw InputError(
+            fmt::format("{}: {}: expected an array of tables ([[{}]] blocks)", where(source, node), path, path));
       }
       auto& list = tables[path];
       list.clear();
       for (const auto& element : *array) list.push_back(nested(*spec->element, *element.as_table()));
       if (spec->min_size && list.size() < *spec->min_size) {
-        throw InputError(fmt::format("{}: {}: needs at least {} [[{}]] tables", where(source, node), path,
-                                     *spec->min_size, path));
+        throw InputError(
+            fmt::format("{}: {}: needs at least {} [[{}]] tables", where(source, node), path, *spec->min_size, path));
       }
       continue;
     }
@@ -426,8 +440,8 @@ void read_table(const Schema& schema, const std::string& source, const toml::tab
 void check_required(const Schema& schema, const std::string& source, const std::map<std::string, Value>& values,
                     const std::map<std::string, int>& lines) {
   for (const auto& key : schema.keys()) {
-    const bool missing = key.type == ValueType::table_array ? (key.min_size && !lines.count(key.path))
-                                                            : !values.count(key.path);
+    const bool missing =
+        key.type == ValueType::table_array ? (key.min_size && !lines.count(key.path)) : !values.count(key.path);
     if (missing) {
       throw InputError(fmt::format("{}: missing required key '{}' ({}{})", source, key.path, key.doc,
                                    key.unit.empty() || key.unit == "-" ? "" : ", " + key.unit));
@@ -440,7 +454,8 @@ void check_required(const Schema& schema, const std::string& source, const std::
 Case Schema::load_file(const std::filesystem::path& file, std::span<const std::string> overrides) const {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw InputError(fmt::format("{}: no such file", file.string()));
-  if (std::filesystem::is_directory(file, ec)) throw InputError(fmt::format("{}: is a folder, not a case file", file.string()));
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(fmt::format("{}: is a folder, not a case file", file.string()));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(fmt::format("{}: cannot be read", file.string()));
   std::ostringstream text;
@@ -448,9 +463,11 @@ Case Schema::load_file(const std::filesystem::path& file, std::span<const std::s
   return load_text(text.str(), file.string(), overrides);
 }
 
-Case Schema::load_text(const std::string& text, const std::string& source, std::span<const std::string> overrides) const {
+Case Schema::load_text(const std::string& text, const std::string& source,
+                       std::span<const std::string> overrides) const {
   if (core::trim(text).empty()) throw InputError(fmt::format("{}: the file is empty", source));
-  if (text.find('\0') != std::string::npos) throw InputError(fmt::format("{}: not a text file (contains NUL bytes)", source));
+  if (text.find('\0') != std::string::npos)
+    throw InputError(fmt::format("{}: not a text file (contains NUL bytes)", source));
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -509,7 +526,9 @@ Case Schema::load_text(const std::string& text, const std::string& source, std::
   return result;
 }
 
-void Schema::add_check(std::function<void(const Case&)> check) { checks_.push_back(std::move(check)); }
+void Schema::add_check(std::function<void(const Case&)> check) {
+  checks_.push_back(std::move(check));
+}
 
 // ---- Case access -------------------------------------------------------------------------------
 
@@ -528,11 +547,21 @@ const T& typed(const Case& c, const std::string& path) {
 }
 }  // namespace
 
-bool Case::boolean(const std::string& path) const { return typed<bool>(*this, path); }
-std::int64_t Case::integer(const std::string& path) const { return typed<std::int64_t>(*this, path); }
-double Case::real(const std::string& path) const { return typed<double>(*this, path); }
-const std::string& Case::string(const std::string& path) const { return typed<std::string>(*this, path); }
-const std::vector<double>& Case::reals(const std::string& path) const { return typed<std::vector<double>>(*this, path); }
+bool Case::boolean(const std::string& path) const {
+  return typed<bool>(*this, path);
+}
+std::int64_t Case::integer(const std::string& path) const {
+  return typed<std::int64_t>(*this, path);
+}
+double Case::real(const std::string& path) const {
+  return typed<double>(*this, path);
+}
+const std::string& Case::string(const std::string& path) const {
+  return typed<std::string>(*this, path);
+}
+const std::vector<double>& Case::reals(const std::string& path) const {
+  return typed<std::vector<double>>(*this, path);
+}
 const std::vector<std::string>& Case::strings(const std::string& path) const {
   return typed<std::vector<std::string>>(*this, path);
 }
@@ -542,8 +571,12 @@ const std::vector<Case>& Case::tables(const std::string& path) const {
   return it->second;
 }
 
-bool Case::contains(const std::string& path) const { return values_.count(path) > 0 || tables_.count(path) > 0; }
-bool Case::is_set(const std::string& path) const { return lines_.count(path) > 0; }
+bool Case::contains(const std::string& path) const {
+  return values_.count(path) > 0 || tables_.count(path) > 0;
+}
+bool Case::is_set(const std::string& path) const {
+  return lines_.count(path) > 0;
+}
 int Case::line(const std::string& path) const {
   const auto it = lines_.find(path);
   return it == lines_.end() ? 0 : it->second;
@@ -637,8 +670,8 @@ void reference_of(const Schema& schema, const std::string& filter, const std::st
     for (const KeySpec* key : keys) {
       const auto leaf = key->path.substr(key->path.rfind('.') == std::string::npos ? 0 : key->path.rfind('.') + 1);
       const std::string def = key->type == ValueType::table_array ? "-"
-                              : key->default_value          ? format_value(*key->default_value)
-                                                            : "required";
+                              : key->default_value                ? format_value(*key->default_value)
+                                                                  : "required";
       out += fmt::format("| `{}` | {} | `{}` | {} | {} | {} |\n", leaf, to_string(key->type), escape_cell(def),
                          escape_cell(key->allowed()), key->unit.empty() ? "" : key->unit, escape_cell(key->doc));
     }
@@ -660,8 +693,7 @@ std::string Schema::reference_markdown(const std::string& filter) const {
     std::vector<std::string> names;
     for (const auto& [name, doc] : sections_) names.push_back(name);
     const auto guess = core::closest_match(filter, names);
-    throw InputError(fmt::format("doc: unknown section '{}'{}", filter,
-                                 core::did_you_mean(guess)));
+    throw InputError(fmt::format("doc: unknown section '{}'{}", filter, core::did_you_mean(guess)));
   }
   std::string out;
   reference_of(*this, filter, "", out);

@@ -37,10 +37,10 @@ struct KeySpec {
   std::optional<double> max;           ///< inclusive upper bound
   bool min_exclusive = false;
   bool max_exclusive = false;
-  std::vector<std::string> choices;    ///< allowed strings (empty: any)
-  std::optional<std::size_t> min_size; ///< arrays: least number of elements
-  std::string unit;                    ///< SI unit, "-" for dimensionless, "" for none
-  std::string doc;                     ///< one line
+  std::vector<std::string> choices;       ///< allowed strings (empty: any)
+  std::optional<std::size_t> min_size;    ///< arrays: least number of elements
+  std::string unit;                       ///< SI unit, "-" for dimensionless, "" for none
+  std::string doc;                        ///< one line
   std::shared_ptr<const Schema> element;  ///< table arrays: the schema of each table
 
   /// "real in [0.01, 100]", "one of roe, hllc", ... for the reference and the errors.
@@ -50,10 +50,10 @@ struct KeySpec {
 /// A set of keys, grouped in sections. Each part of bfsi declares its own keys next to the code
 /// that reads them (a `declare_schema(Schema&)` function) and the CLI composes them.
 class Schema {
-public:
+ public:
   /// Fluent setter of the optional parts of one key.
   class KeyBuilder {
-  public:
+   public:
     explicit KeyBuilder(KeySpec& spec) : spec_(&spec) {}
     KeyBuilder& range(double lo, double hi);
     KeyBuilder& min(double lo);
@@ -66,7 +66,7 @@ public:
     KeyBuilder& doc(std::string doc);
     KeyBuilder& required();  ///< no default: the file must set it
 
-  private:
+   private:
     KeySpec* spec_;
   };
 
@@ -95,13 +95,12 @@ public:
   /// Throws core::InputError naming the file, line, key, value and what is allowed.
   Case load_file(const std::filesystem::path& file, std::span<const std::string> overrides = {}) const;
   /// Same from text; `source` names it in errors.
-  Case load_text(const std::string& text, const std::string& source,
-                 std::span<const std::string> overrides = {}) const;
+  Case load_text(const std::string& text, const std::string& source, std::span<const std::string> overrides = {}) const;
 
   /// The reference of every key (or those under `section`) as Markdown tables.
   std::string reference_markdown(const std::string& section = "") const;
 
-private:
+ private:
   KeyBuilder add(const std::string& path, ValueType type, std::optional<Value> default_value);
   std::vector<KeySpec> keys_;
   std::vector<std::pair<std::string, std::string>> sections_;
@@ -110,7 +109,7 @@ private:
 
 /// A validated case: every key of its schema with its value (set in the file or the default).
 class Case {
-public:
+ public:
   Case() = default;
 
   bool boolean(const std::string& path) const;
@@ -140,7 +139,7 @@ public:
   const std::map<std::string, Value>& values() const { return values_; }
   const std::map<std::string, std::vector<Case>>& table_arrays() const { return tables_; }
 
-private:
+ private:
   friend class Schema;
   std::shared_ptr<const Schema> schema_;
   std::string source_;

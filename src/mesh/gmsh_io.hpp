@@ -29,10 +29,10 @@ struct ChannelCylinderSpec {
   int dim = 2;
   double length = 2.2, height = 0.41;
   double centre_x = 0.2, centre_y = 0.2, radius = 0.05;
-  double size = 0.02;           ///< cell size in the channel
-  double cylinder_size = 0.005; ///< cell size on the cylinder
-  double depth = 0.05;          ///< 3D: span
-  int layers = 4;               ///< 3D: cells across the span
+  double size = 0.02;            ///< cell size in the channel
+  double cylinder_size = 0.005;  ///< cell size on the cylinder
+  double depth = 0.05;           ///< 3D: span
+  int layers = 4;                ///< 3D: cells across the span
 };
 
 /// A NACA 0012 aerofoil of unit chord (sharp trailing edge) in a circular far field centred at

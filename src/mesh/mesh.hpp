@@ -27,7 +27,7 @@ const std::vector<std::vector<int>>& local_faces(CellType type);
 
 /// Raw element soup as a generator or a mesh file gives it: nodes, cells and labelled boundary faces.
 struct MeshData {
-  int dim = 2;                      ///< 2: cells in the x-y plane; 3: volume cells
+  int dim = 2;  ///< 2: cells in the x-y plane; 3: volume cells
   std::vector<Vector3> nodes;
   std::vector<CellType> cell_types;
   std::vector<Index> cell_offsets{0};  ///< CSR into cell_nodes, size n_cells + 1
@@ -55,7 +55,7 @@ struct Patch {
 /// patch. Face area vectors point out of the owner; in 2D faces are edges, "areas" are lengths and
 /// "volumes" areas (per unit depth), so that one code path serves both dimensions.
 class Mesh {
-public:
+ public:
   /// Builds connectivity and metrics; throws core::InputError for a broken mesh (non-manifold faces,
   /// negative volumes).
   explicit Mesh(const MeshData& data);
@@ -98,7 +98,7 @@ public:
   /// Sum of the cell volumes.
   double total_volume() const;
 
-private:
+ private:
   void compute_metrics();
 
   int dim_ = 2;

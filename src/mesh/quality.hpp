@@ -19,12 +19,12 @@ struct QualityReport {
   std::map<std::string, Index> cells_by_type;
   std::vector<std::pair<std::string, Index>> patch_faces;  ///< faces per patch
   double min_volume = 0, max_volume = 0, total_volume = 0;
-  double max_non_orthogonality_deg = 0;   ///< angle between a face normal and the line of cell centres
+  double max_non_orthogonality_deg = 0;  ///< angle between a face normal and the line of cell centres
   double mean_non_orthogonality_deg = 0;
-  double max_skewness = 0;                ///< offset of the face centre from the centre line, / |d|
-  double max_aspect_ratio = 0;            ///< largest / smallest face area of a cell
-  double max_volume_ratio = 0;            ///< across interior faces
-  double max_closure_error = 0;           ///< |sum of a cell's area vectors| / sum of their magnitudes
+  double max_skewness = 0;       ///< offset of the face centre from the centre line, / |d|
+  double max_aspect_ratio = 0;   ///< largest / smallest face area of a cell
+  double max_volume_ratio = 0;   ///< across interior faces
+  double max_closure_error = 0;  ///< |sum of a cell's area vectors| / sum of their magnitudes
 
   nlohmann::json to_json() const;
   /// Human-readable summary, several lines.

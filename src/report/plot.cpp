@@ -210,11 +210,10 @@ void Figure::save(const std::filesystem::path& path) const {
     std::vector<PLINT> box_colours(texts.size(), 0), box_patterns(texts.size(), 0);
     std::vector<PLFLT> box_scales(texts.size(), 0.0), box_widths(texts.size(), 0.0);
     pls->legend(&legend_width, &legend_height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-                PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.02, 0.1, 0, 1, 1, 0, 0, n,
-                opt.data(), 1.0, 1.0, 2.0, 1.0, text_colours.data(), text_pointers.data(), box_colours.data(),
-                box_patterns.data(), box_scales.data(), box_widths.data(), line_colours.data(), line_styles.data(),
-                line_widths.data(), symbol_colours.data(), symbol_scales.data(), symbol_numbers.data(),
-                symbols.data());
+                PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.02, 0.1, 0, 1, 1, 0, 0, n, opt.data(),
+                1.0, 1.0, 2.0, 1.0, text_colours.data(), text_pointers.data(), box_colours.data(), box_patterns.data(),
+                box_scales.data(), box_widths.data(), line_colours.data(), line_styles.data(), line_widths.data(),
+                symbol_colours.data(), symbol_scales.data(), symbol_numbers.data(), symbols.data());
   }
 }
 

@@ -18,7 +18,7 @@ struct Series {
 
 /// A 2D chart of x-y series with axes, title and legend.
 class Figure {
-public:
+ public:
   Figure& title(std::string text);
   Figure& xlabel(std::string text);
   Figure& ylabel(std::string text);
@@ -43,7 +43,7 @@ public:
 
   const std::vector<Series>& series() const { return series_; }
 
-private:
+ private:
   std::string title_, xlabel_, ylabel_;
   std::vector<Series> series_;
   std::vector<std::pair<double, std::string>> hlines_, vlines_;
@@ -59,7 +59,7 @@ private:
 
 /// A horizontal bar chart (a Pareto chart when sorted), with optional vertical reference lines.
 class BarChart {
-public:
+ public:
   BarChart& title(std::string text);
   BarChart& xlabel(std::string text);
   BarChart& add_bar(std::string label, double value);
@@ -68,7 +68,7 @@ public:
   void save(const std::filesystem::path& path) const;
   void save_png_svg(const std::filesystem::path& stem) const;
 
-private:
+ private:
   std::string title_, xlabel_;
   std::vector<std::pair<std::string, double>> bars_;
   std::vector<std::pair<double, std::string>> references_;

@@ -22,12 +22,19 @@ struct PlotSpec {
 const std::vector<PlotSpec>& history_plots() {
   static const std::vector<PlotSpec> specs = {
       {"pitch", "Pitch angle of the body", "pitch (deg)", {{"pitch_deg", ""}}},
-      {"strip_forces", "Forces of the strip on the body (body axes)", "force (N)",
+      {"strip_forces",
+       "Forces of the strip on the body (body axes)",
+       "force (N)",
        {{"strip_axial", "axial (aft +)"}, {"strip_normal", "normal"}}},
-      {"moments", "Moments about the CG", "moment (N m)",
+      {"moments",
+       "Moments about the CG",
+       "moment (N m)",
        {{"body_moment", "fluid on body"}, {"strip_moment_cg", "strip (Eq. 19)"}}},
       {"strip_tip", "Strip tip deflection (root frame)", "deflection (m)", {{"strip_tip_deflection", ""}}},
-      {"coefficients", "Body aerodynamic coefficients", "coefficient", {{"c_a", "C_A"}, {"c_n", "C_N"}, {"c_m", "C_m"}}},
+      {"coefficients",
+       "Body aerodynamic coefficients",
+       "coefficient",
+       {{"c_a", "C_A"}, {"c_n", "C_N"}, {"c_m", "C_m"}}},
       {"invariants", "Angular momentum of body + strips", "H (kg m^2/s)", {{"angular_momentum", ""}}},
   };
   return specs;
@@ -94,8 +101,9 @@ std::filesystem::path write_run_report(const std::filesystem::path& run_folder) 
     }
   }
   for (const auto& name : drawn) page += fmt::format("![{0}](plots/{0}.png)\n\n", name);
-  page += "Files: `case.resolved.toml` (re-run with `bfsi run case.resolved.toml`), `history.csv`, `summary.json`, "
-          "`log.txt`.\n";
+  page +=
+      "Files: `case.resolved.toml` (re-run with `bfsi run case.resolved.toml`), `history.csv`, `summary.json`, "
+      "`log.txt`.\n";
   const auto path = run_folder / "report.md";
   io::write_atomic(path, page);
   return path;

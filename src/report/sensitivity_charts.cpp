@@ -20,8 +20,10 @@ Series bar_outline(std::string label, const std::vector<double>& centres, const 
   Series s{std::move(label), {}, {}, SeriesStyle::line};
   for (std::size_t i = 0; i < centres.size(); ++i) {
     const double h = std::isfinite(heights[i]) ? heights[i] : base;
-    for (auto [x, y] : {std::pair{centres[i] - half_width, base}, {centres[i] - half_width, h},
-                        {centres[i] + half_width, h}, {centres[i] + half_width, base}}) {
+    for (auto [x, y] : {std::pair{centres[i] - half_width, base},
+                        {centres[i] - half_width, h},
+                        {centres[i] + half_width, h},
+                        {centres[i] + half_width, base}}) {
       s.x.push_back(x);
       s.y.push_back(y);
     }
@@ -59,12 +61,15 @@ Figure grouped_bars(const std::vector<std::string>& items, const std::vector<std
       if (!std::isfinite(e.low) || !std::isfinite(e.high) || e.low == e.high) continue;
       pad_to_colour(fig, g);
       const double cap = 0.15 * width;
-      fig.add(Series{"", {x, x, x - cap, x + cap, x, x, x - cap, x + cap}, {e.low, e.high, e.high, e.high, e.high, e.low, e.low, e.low},
+      fig.add(Series{"",
+                     {x, x, x - cap, x + cap, x, x, x - cap, x + cap},
+                     {e.low, e.high, e.high, e.high, e.high, e.low, e.low, e.low},
                      SeriesStyle::line});
     }
   }
   const double span = hi - lo;
-  for (std::size_t i = 0; i < items.size(); ++i) fig.add_label(static_cast<double>(i + 1) - 0.45, lo - 0.06 * span, items[i]);
+  for (std::size_t i = 0; i < items.size(); ++i)
+    fig.add_label(static_cast<double>(i + 1) - 0.45, lo - 0.06 * span, items[i]);
   fig.add_hline(0.0);
   fig.xlim(0.4, static_cast<double>(items.size()) + 0.6).ylim(lo - 0.1 * span, hi + 0.15 * span);
   fig.title(title).ylabel(ylabel).xlabel("");
@@ -74,9 +79,9 @@ Figure grouped_bars(const std::vector<std::string>& items, const std::vector<std
 }  // namespace
 
 Figure sobol_chart(const doe::SobolIndices& s, const std::string& response) {
-  return grouped_bars(s.factors, {"first order S_i", "total S_Ti"}, {s.first, s.total},
-                      fmt::format("Sobol' indices of {} (N = {}, {:.0f}% intervals)", response, s.n_used, 100 * s.confidence),
-                      "index");
+  return grouped_bars(
+      s.factors, {"first order S_i", "total S_Ti"}, {s.first, s.total},
+      fmt::format("Sobol' indices of {} (N = {}, {:.0f}% intervals)", response, s.n_used, 100 * s.confidence), "index");
 }
 
 Figure sobol_pairs_chart(const doe::SobolIndices& s, const std::string& response) {
@@ -87,9 +92,9 @@ Figure sobol_pairs_chart(const doe::SobolIndices& s, const std::string& response
     pairs.push_back(s.factors[p.i] + ":" + s.factors[p.j]);
     values.push_back(p.index);
   }
-  return grouped_bars(pairs, {"second order S_ij"}, {values},
-                      fmt::format("Second-order Sobol' indices of {} ({:.0f}% intervals)", response, 100 * s.confidence),
-                      "index");
+  return grouped_bars(
+      pairs, {"second order S_ij"}, {values},
+      fmt::format("Second-order Sobol' indices of {} ({:.0f}% intervals)", response, 100 * s.confidence), "index");
 }
 
 Figure morris_chart(const doe::MorrisResult& r, const std::string& response) {
@@ -147,7 +152,8 @@ Figure histogram_chart(const std::vector<double>& values, const std::string& res
   return fig;
 }
 
-Figure ecdf_chart(const std::vector<double>& values, const std::string& response, const std::vector<doe::Limit>& limits) {
+Figure ecdf_chart(const std::vector<double>& values, const std::string& response,
+                  const std::vector<doe::Limit>& limits) {
   const auto [x, p] = doe::empirical_cdf(values);
   Figure fig;
   if (x.empty()) return fig;
@@ -164,7 +170,10 @@ Figure ecdf_chart(const std::vector<double>& values, const std::string& response
   for (const auto& l : limits) {
     if (l.response == response) fig.add_vline(l.value, "limit " + core::format_number(l.value));
   }
-  fig.ylim(0.0, 1.05).title(fmt::format("Empirical CDF of {} ({} samples)", response, x.size())).xlabel(response).ylabel("P(Y <= y)");
+  fig.ylim(0.0, 1.05)
+      .title(fmt::format("Empirical CDF of {} ({} samples)", response, x.size()))
+      .xlabel(response)
+      .ylabel("P(Y <= y)");
   return fig;
 }
 

@@ -22,9 +22,11 @@ Figure sobol_pairs_chart(const doe::SobolIndices& indices, const std::string& re
 /// sigma = mu* above which a factor acts mostly through interactions or non-linearity.
 Figure morris_chart(const doe::MorrisResult& result, const std::string& response);
 /// Histogram of the finite values (density, sqrt(n) bins up to 40), a dashed line at each limit.
-Figure histogram_chart(const std::vector<double>& values, const std::string& response, const std::vector<doe::Limit>& limits);
+Figure histogram_chart(const std::vector<double>& values, const std::string& response,
+                       const std::vector<doe::Limit>& limits);
 /// The empirical CDF of the finite values, a dashed line at each limit.
-Figure ecdf_chart(const std::vector<double>& values, const std::string& response, const std::vector<doe::Limit>& limits);
+Figure ecdf_chart(const std::vector<double>& values, const std::string& response,
+                  const std::vector<doe::Limit>& limits);
 
 /// Writes the charts that apply to `result` into `folder` (PNG and SVG): sobol, sobol_pairs, morris,
 /// histogram, ecdf. Returns the PNG paths.

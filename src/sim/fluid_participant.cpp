@@ -45,7 +45,9 @@ coupling::DataMap FluidParticipant::evaluate(double time, double dt, const coupl
   return out;
 }
 
-coupling::DataMap FluidParticipant::start() { return evaluate(time_, 0.0, initial_); }
+coupling::DataMap FluidParticipant::start() {
+  return evaluate(time_, 0.0, initial_);
+}
 
 coupling::DataMap FluidParticipant::solve(double dt, const coupling::DataMap& inputs) {
   trial_time_ = time_ + dt;

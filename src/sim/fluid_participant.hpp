@@ -14,7 +14,7 @@ namespace bfsi::sim {
 /// reads "body_motion", "strip<j>_position", "strip<j>_velocity"; writes "body_load" and
 /// "strip<j>_load" (inertial components, moments about the CG).
 class FluidParticipant final : public coupling::Participant {
-public:
+ public:
   /// `initial_motion` is the flying body's start data, from which start() computes the loads at t0.
   FluidParticipant(fluid::FluidModel& model, std::vector<double> widths, std::vector<std::vector<double>> stations,
                    coupling::DataMap initial_motion);
@@ -25,7 +25,7 @@ public:
   /// Loads of the last solve (or of start()).
   const fluid::FluidLoads& loads() const { return loads_; }
 
-private:
+ private:
   coupling::DataMap evaluate(double time, double dt, const coupling::DataMap& motion);
 
   fluid::FluidModel& model_;

@@ -23,8 +23,7 @@ const Scenario& find_scenario(const std::string& name) {
     names.push_back(scenario.name);
   }
   const auto guess = core::closest_match(name, names);
-  throw core::InputError(fmt::format("case.scenario = \"{}\": unknown scenario{}", name,
-                                     core::did_you_mean(guess)));
+  throw core::InputError(fmt::format("case.scenario = \"{}\": unknown scenario{}", name, core::did_you_mean(guess)));
 }
 
 long step_count(const io::Case& config, const std::string& end_key, const std::string& time_step_key) {
@@ -33,10 +32,10 @@ long step_count(const io::Case& config, const std::string& end_key, const std::s
   const double steps = std::round(end_time / dt);
   // The ratio is tested as a double before any cast: a cast of 1e20 to an integer is undefined.
   if (!(steps >= 1.0) || !(steps <= kMaxSteps)) {
-    throw core::InputError(fmt::format(
-        "{}: {} = {} s with {} = {} s gives {} steps; allowed: 1 to {} steps: change {} or {}", config.source(), end_key,
-        core::format_number(end_time), time_step_key, core::format_number(dt), core::format_number(steps),
-        core::format_number(kMaxSteps), end_key, time_step_key));
+    throw core::InputError(
+        fmt::format("{}: {} = {} s with {} = {} s gives {} steps; allowed: 1 to {} steps: change {} or {}",
+                    config.source(), end_key, core::format_number(end_time), time_step_key, core::format_number(dt),
+                    core::format_number(steps), core::format_number(kMaxSteps), end_key, time_step_key));
   }
   return static_cast<long>(steps);
 }

@@ -38,10 +38,9 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
   const double dt = config.real("vacuum.time_step");
   const long n_steps = step_count(config, "vacuum.end_time", "vacuum.time_step");
   const long output_every = config.integer("vacuum.output_every");
-  io::CsvWriter history(folder.file("history.csv"),
-                        {"t", "pitch", "rate", "x", "y", "vx", "vy", "linear_momentum_x", "linear_momentum_y",
-                         "angular_momentum", "kinetic_energy", "strain_energy", "energy", "tip_deflection",
-                         "newton_iterations"});
+  io::CsvWriter history(folder.file("history.csv"), {"t", "pitch", "rate", "x", "y", "vx", "vy", "linear_momentum_x",
+                                                     "linear_momentum_y", "angular_momentum", "kinetic_energy",
+                                                     "strain_energy", "energy", "tip_deflection", "newton_iterations"});
   const auto write = [&](double t) {
     const body::BodyState& s = flyer.body().state();
     const body::SystemInvariants inv = flyer.invariants();

@@ -11,9 +11,13 @@
 namespace bfsi::structure {
 
 BandMatrix::BandMatrix(int n, int half_bandwidth)
-    : n_(n), b_(half_bandwidth), data_(static_cast<std::size_t>(n) * static_cast<std::size_t>(2 * half_bandwidth + 1)) {}
+    : n_(n),
+      b_(half_bandwidth),
+      data_(static_cast<std::size_t>(n) * static_cast<std::size_t>(2 * half_bandwidth + 1)) {}
 
-void BandMatrix::set_zero() { std::fill(data_.begin(), data_.end(), 0.0); }
+void BandMatrix::set_zero() {
+  std::fill(data_.begin(), data_.end(), 0.0);
+}
 
 Vector BandMatrix::multiply(const Vector& x) const {
   Vector y = Vector::Zero(n_);

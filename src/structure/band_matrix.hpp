@@ -9,7 +9,7 @@
 namespace bfsi::structure {
 
 class BandMatrix {
-public:
+ public:
   BandMatrix(int n, int half_bandwidth);
 
   int size() const { return n_; }
@@ -24,7 +24,7 @@ public:
   /// is tiny. Destroys the matrix. Throws core::RuntimeError if A is singular.
   Vector solve(const Vector& rhs);
 
-private:
+ private:
   std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(i) * static_cast<std::size_t>(2 * b_ + 1) + static_cast<std::size_t>(j - i + b_);
   }

@@ -1,8 +1,8 @@
 // Clamped-free modes: analytic (uniform strip) and Hermite-cubic finite elements (varying section).
 #include "structure/cantilever_modes.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -41,7 +41,7 @@ double cantilever_shape(int i, double length, double s) {
   // sigma = (cosh bL + cos bL) / (sinh bL + sin bL); 1 - sigma = (sin bL - cos bL - e^-bL) / (sinh bL + sin bL).
   const double e = std::exp(-bl);
   const double denominator_scaled = 1.0 - e * e + 2.0 * std::sin(bl) * e;  // 2 e^-bL (sinh bL + sin bL)
-  const double one_minus_sigma_scaled = std::sin(bl) - std::cos(bl) - e;  // (1 - sigma) (sinh bL + sin bL)
+  const double one_minus_sigma_scaled = std::sin(bl) - std::cos(bl) - e;   // (1 - sigma) (sinh bL + sin bL)
   const double sigma = 1.0 - 2.0 * e * one_minus_sigma_scaled / denominator_scaled;
   // cosh bs - sigma sinh bs = [e^bs (1 - sigma) + e^-bs (1 + sigma)] / 2, with
   // e^bs (1 - sigma) = 2 e^{b(s-L)} (1 - sigma)(sinh bL + sin bL) / denominator_scaled.
@@ -54,8 +54,8 @@ namespace {
 
 // Fills every integral of a ModeSet from raw (unnormalised) mode values, normalising each mode to
 // unit modal mass with a positive tip value.
-ModeSet build_mode_set(std::string source, const StripConfig& config, Vector omega,
-                       std::function<Vector(double)> raw, int gauss_points) {
+ModeSet build_mode_set(std::string source, const StripConfig& config, Vector omega, std::function<Vector(double)> raw,
+                       int gauss_points) {
   ModeSet set;
   set.source = std::move(source);
   set.length = config.length;

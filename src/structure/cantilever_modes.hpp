@@ -27,18 +27,18 @@ double cantilever_shape(int i, double length, double s);
 /// positive, and every integral of them that the modal model needs, for loads given at `stations`
 /// per unit length and linear between them.
 struct ModeSet {
-  std::string source;            ///< "analytic" or "fe-hermite (N elements)"
+  std::string source;  ///< "analytic" or "fe-hermite (N elements)"
   double length = 0.0;
-  std::vector<double> stations;  ///< s_j (m)
-  Vector omega;                  ///< natural circular frequencies (rad/s), ascending
-  Matrix shape;                  ///< W_i(s_j): n_stations x n_modes (1/sqrt(kg))
-  Vector tip_shape;              ///< W_i(L)
-  Matrix load;                   ///< Q = load * f: integral of W_i N_j ds (n_modes x n_stations)
-  Vector participation;          ///< L_i = integral of rhoA W_i ds (sqrt(kg))
-  Vector rotation_participation; ///< M_i = integral of rhoA s W_i ds (sqrt(kg) m)
-  double mass = 0.0;             ///< integral of rhoA ds
-  double first_moment = 0.0;     ///< integral of rhoA s ds
-  double second_moment = 0.0;    ///< integral of rhoA s^2 ds
+  std::vector<double> stations;   ///< s_j (m)
+  Vector omega;                   ///< natural circular frequencies (rad/s), ascending
+  Matrix shape;                   ///< W_i(s_j): n_stations x n_modes (1/sqrt(kg))
+  Vector tip_shape;               ///< W_i(L)
+  Matrix load;                    ///< Q = load * f: integral of W_i N_j ds (n_modes x n_stations)
+  Vector participation;           ///< L_i = integral of rhoA W_i ds (sqrt(kg))
+  Vector rotation_participation;  ///< M_i = integral of rhoA s W_i ds (sqrt(kg) m)
+  double mass = 0.0;              ///< integral of rhoA ds
+  double first_moment = 0.0;      ///< integral of rhoA s ds
+  double second_moment = 0.0;     ///< integral of rhoA s^2 ds
   /// Value of all modes at any s in [0, L] (the mode shapes between stations).
   std::function<Vector(double)> evaluate;
 

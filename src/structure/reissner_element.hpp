@@ -25,12 +25,12 @@ using Matrix36 = Eigen::Matrix<double, 3, 6>;
 /// energy h (EA e^2 + GA g^2 + EI k^2)/2 (Simo & Vu-Quoc 1986, planar case; reduced integration
 /// removes shear locking of the linear interpolation).
 struct ReissnerElement {
-  Vector3 strain = Vector3::Zero();    ///< (e, g, k)
-  Vector3 stress = Vector3::Zero();    ///< (N, V, M) = (EA e, GA g, EI k)
-  Matrix36 B = Matrix36::Zero();       ///< d strain / d dofs
-  Vector6 force = Vector6::Zero();     ///< internal force h B^T stress
-  Matrix6 stiffness = Matrix6::Zero(); ///< material + geometric tangent (symmetric)
-  double energy = 0.0;                 ///< strain energy (J)
+  Vector3 strain = Vector3::Zero();     ///< (e, g, k)
+  Vector3 stress = Vector3::Zero();     ///< (N, V, M) = (EA e, GA g, EI k)
+  Matrix36 B = Matrix36::Zero();        ///< d strain / d dofs
+  Vector6 force = Vector6::Zero();      ///< internal force h B^T stress
+  Matrix6 stiffness = Matrix6::Zero();  ///< material + geometric tangent (symmetric)
+  double energy = 0.0;                  ///< strain energy (J)
 };
 
 /// Evaluates the element of reference length h at the given nodal values. With `tangent` false only

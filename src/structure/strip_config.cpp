@@ -12,19 +12,26 @@ namespace bfsi::structure {
 
 std::string to_string(StripModelKind kind) {
   switch (kind) {
-    case StripModelKind::modal: return "modal";
-    case StripModelKind::fe_modal: return "fe_modal";
-    case StripModelKind::nonlinear: return "nonlinear";
+    case StripModelKind::modal:
+      return "modal";
+    case StripModelKind::fe_modal:
+      return "fe_modal";
+    case StripModelKind::nonlinear:
+      return "nonlinear";
   }
   return "?";
 }
 
 std::string to_string(StripIntegrator integrator) {
   switch (integrator) {
-    case StripIntegrator::automatic: return "auto";
-    case StripIntegrator::exact: return "exact";
-    case StripIntegrator::generalized_alpha: return "generalized_alpha";
-    case StripIntegrator::newmark: return "newmark";
+    case StripIntegrator::automatic:
+      return "auto";
+    case StripIntegrator::exact:
+      return "exact";
+    case StripIntegrator::generalized_alpha:
+      return "generalized_alpha";
+    case StripIntegrator::newmark:
+      return "newmark";
   }
   return "?";
 }
@@ -45,16 +52,26 @@ StripIntegrator parse_strip_integrator(const std::string& name) {
       fmt::format("strip.integrator = \"{}\": use one of auto, exact, generalized_alpha, newmark", name));
 }
 
-double StripConfig::width_factor(double s) const { return 1.0 + (tip_width_ratio - 1.0) * s / length; }
-double StripConfig::thickness_factor(double s) const { return 1.0 + (tip_thickness_ratio - 1.0) * s / length; }
+double StripConfig::width_factor(double s) const {
+  return 1.0 + (tip_width_ratio - 1.0) * s / length;
+}
+double StripConfig::thickness_factor(double s) const {
+  return 1.0 + (tip_thickness_ratio - 1.0) * s / length;
+}
 
 double StripConfig::EI(double s) const {
   const double h = thickness_factor(s);
   return bending_stiffness * width_factor(s) * h * h * h;
 }
-double StripConfig::rhoA(double s) const { return mass_per_length * width_factor(s) * thickness_factor(s); }
-double StripConfig::EA(double s) const { return axial_stiffness * width_factor(s) * thickness_factor(s); }
-double StripConfig::GA(double s) const { return shear_stiffness * width_factor(s) * thickness_factor(s); }
+double StripConfig::rhoA(double s) const {
+  return mass_per_length * width_factor(s) * thickness_factor(s);
+}
+double StripConfig::EA(double s) const {
+  return axial_stiffness * width_factor(s) * thickness_factor(s);
+}
+double StripConfig::GA(double s) const {
+  return shear_stiffness * width_factor(s) * thickness_factor(s);
+}
 
 double StripConfig::damping_ratio(int i) const {
   if (damping_ratios.empty()) return 0.0;

@@ -33,19 +33,19 @@ StripIntegrator parse_strip_integrator(const std::string& name);
 struct StripConfig {
   StripModelKind model = StripModelKind::modal;
   StripIntegrator integrator = StripIntegrator::automatic;
-  double length = 0.45;                ///< m
-  double bending_stiffness = 0.0;      ///< EI at the root (N m^2)
-  double mass_per_length = 0.0;        ///< rhoA at the root (kg/m)
-  double axial_stiffness = 0.0;        ///< EA at the root (N); nonlinear model
-  double shear_stiffness = 0.0;        ///< kappa G A at the root (N); nonlinear model
-  double tip_width_ratio = 1.0;        ///< width at the tip / width at the root
-  double tip_thickness_ratio = 1.0;    ///< thickness at the tip / thickness at the root
-  int n_modes = 4;                     ///< modal models
+  double length = 0.45;                        ///< m
+  double bending_stiffness = 0.0;              ///< EI at the root (N m^2)
+  double mass_per_length = 0.0;                ///< rhoA at the root (kg/m)
+  double axial_stiffness = 0.0;                ///< EA at the root (N); nonlinear model
+  double shear_stiffness = 0.0;                ///< kappa G A at the root (N); nonlinear model
+  double tip_width_ratio = 1.0;                ///< width at the tip / width at the root
+  double tip_thickness_ratio = 1.0;            ///< thickness at the tip / thickness at the root
+  int n_modes = 4;                             ///< modal models
   std::vector<double> damping_ratios = {0.0};  ///< per mode; the last value applies to the rest
-  int n_segments = 40;                 ///< equal segments: n_segments + 1 stations; FE elements
-  double rho_infinity = 0.9;           ///< generalized-alpha spectral radius at infinite frequency
-  double newton_tolerance = 1e-10;     ///< nonlinear: relative residual and increment tolerance
-  int max_newton_iterations = 30;      ///< nonlinear
+  int n_segments = 40;                         ///< equal segments: n_segments + 1 stations; FE elements
+  double rho_infinity = 0.9;                   ///< generalized-alpha spectral radius at infinite frequency
+  double newton_tolerance = 1e-10;             ///< nonlinear: relative residual and increment tolerance
+  int max_newton_iterations = 30;              ///< nonlinear
 
   /// Width and thickness factors relative to the root at arc length s.
   double width_factor(double s) const;

@@ -27,11 +27,12 @@ fs::path scratch(const std::string& name) {
 /// Writes a 2^2 campaign over the capsule with short runs; `extra` is appended to [campaign].
 fs::path write_campaign(const fs::path& dir, const std::string& factor_b, const std::string& extra = "") {
   const std::string base = std::string(BFSI_SOURCE_DIR) + "/cases/capsule/with_strip.toml";
-  std::ofstream(dir / "campaign.toml") << "[campaign]\nbase = \"" << base << "\"\n"
-                                       << "set = [\"simulation.end_time=0.3\", \"simulation.analysis_start=0.1\"]\nresponses = [\"theta_max_deg\"]\n"
-                                       << "model = \"linear\"\nnominal = false\n" << extra
-                                       << "[[campaign.factor]]\nname = \"L\"\nkey = \"strip.length\"\nlow = 0.36\nhigh = 0.54\n"
-                                       << factor_b;
+  std::ofstream(dir / "campaign.toml")
+      << "[campaign]\nbase = \"" << base << "\"\n"
+      << "set = [\"simulation.end_time=0.3\", \"simulation.analysis_start=0.1\"]\nresponses = [\"theta_max_deg\"]\n"
+      << "model = \"linear\"\nnominal = false\n"
+      << extra << "[[campaign.factor]]\nname = \"L\"\nkey = \"strip.length\"\nlow = 0.36\nhigh = 0.54\n"
+      << factor_b;
   return dir / "campaign.toml";
 }
 
@@ -41,7 +42,9 @@ pid_t spawn(const std::vector<std::string>& arguments, const fs::path& output) {
   return pid;
 }
 
-int wait_for(pid_t pid) { return bfsi::testing::wait_process(pid); }
+int wait_for(pid_t pid) {
+  return bfsi::testing::wait_process(pid);
+}
 
 std::string slurp(const fs::path& path) {
   std::ifstream in(path);
@@ -57,8 +60,8 @@ int finished_runs(const fs::path& out) {
 
 TEST(Campaign, KilledHalfWayResumesWithoutLosingRuns) {
   const auto dir = scratch("resume");
-  const auto file = write_campaign(dir, "[[campaign.factor]]\nname = \"W\"\nkey = \"strip.width\"\nlow = 0.016\nhigh = 0.024\n",
-                                   "replicates = 2\n");
+  const auto file = write_campaign(
+      dir, "[[campaign.factor]]\nname = \"W\"\nkey = \"strip.width\"\nlow = 0.016\nhigh = 0.024\n", "replicates = 2\n");
   const auto out = dir / "out";
   const pid_t first = spawn({"doe", "run", file.string(), "--out", out.string(), "--jobs", "1"}, dir / "first.txt");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -85,8 +88,9 @@ TEST(Campaign, KilledHalfWayResumesWithoutLosingRuns) {
 TEST(Campaign, AFailedRunIsRecordedAndTheOthersGoOn) {
   const auto dir = scratch("failure");
   // body.max_iterations = 1 cannot converge the body-strip step: those runs fail at run time.
-  const auto file = write_campaign(dir, "[[campaign.factor]]\nname = \"N\"\nkey = \"body.max_iterations\"\nlevels = [1, 30]\n",
-                                   "design = \"general-factorial\"\n");
+  const auto file =
+      write_campaign(dir, "[[campaign.factor]]\nname = \"N\"\nkey = \"body.max_iterations\"\nlevels = [1, 30]\n",
+                     "design = \"general-factorial\"\n");
   const auto out = dir / "out";
   const pid_t pid = spawn({"doe", "run", file.string(), "--out", out.string()}, dir / "output.txt");
   EXPECT_EQ(wait_for(pid), 1) << slurp(dir / "output.txt");

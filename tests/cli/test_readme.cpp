@@ -40,9 +40,11 @@ const std::vector<std::pair<std::string, std::string>>& shortenings() {
       {"bfsi run ", " --set simulation.end_time=1.0"},
       {"bfsi study ", " --set 'study.set=[\"simulation.end_time=1.0\"]'"},
       {"bfsi doe run ", " --set 'campaign.set=[\"simulation.end_time=1.0\"]'"},
-      {"bfsi flow ", " --set fluid.fv.time.max_iterations=3 --set mesh.naca0012.surface_size=0.2"
-                     " --set mesh.naca0012.edge_size=0.05 --set mesh.naca0012.refinement=0"},
-      {"bfsi mesh ", " --set mesh.naca0012.surface_size=0.2 --set mesh.naca0012.edge_size=0.05 --set mesh.naca0012.refinement=0"},
+      {"bfsi flow ",
+       " --set fluid.fv.time.max_iterations=3 --set mesh.naca0012.surface_size=0.2"
+       " --set mesh.naca0012.edge_size=0.05 --set mesh.naca0012.refinement=0"},
+      {"bfsi mesh ",
+       " --set mesh.naca0012.surface_size=0.2 --set mesh.naca0012.edge_size=0.05 --set mesh.naca0012.refinement=0"},
   };
   return table;
 }

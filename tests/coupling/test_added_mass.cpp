@@ -121,7 +121,8 @@ TEST(AddedMass, StrongCouplingEqualsTheMonolithicSolution) {
       EXPECT_LT(outcome.error, 1e-8);
     }
   }
-  const Outcome parallel = run(problem(4.0, 8), strong(AccelerationKind::iqn_ils, SchemeKind::implicit_parallel), dt, 500);
+  const Outcome parallel =
+      run(problem(4.0, 8), strong(AccelerationKind::iqn_ils, SchemeKind::implicit_parallel), dt, 500);
   std::printf("strong parallel iqn-ils, mu = 4: error %.2e, %.2f iterations/step\n", parallel.error,
               parallel.mean_iterations);
   EXPECT_LT(parallel.error, 1e-8);

@@ -24,9 +24,10 @@ CaseRun run(const std::string& case_file, const std::string& name, const std::st
   const auto out = kScratch / name;
   std::filesystem::remove_all(out);
   std::filesystem::create_directories(kScratch);
-  const auto process = bfsi::testing::run_process(
-      BFSI_EXECUTABLE, "--quiet run " + std::string(BFSI_SOURCE_DIR) + "/cases/" + case_file + " --out " + out.string() + " " + overrides,
-      kScratch / (name + ".err"));
+  const auto process = bfsi::testing::run_process(BFSI_EXECUTABLE,
+                                                  "--quiet run " + std::string(BFSI_SOURCE_DIR) + "/cases/" +
+                                                      case_file + " --out " + out.string() + " " + overrides,
+                                                  kScratch / (name + ".err"));
   CaseRun result;
   result.code = process.code;
   std::ifstream in(out / "summary.json");
@@ -55,7 +56,7 @@ TEST(CouplingCases, WeakCouplingStableBelowAndStoppedAboveTheCriticalRatio) {
   EXPECT_LT(below.summary["responses"]["max_growth"].get<double>(), 1.01);
   EXPECT_NEAR(below.summary["responses"]["critical_mass_ratio"].get<double>(), 1.0, 1e-3);
   const CaseRun above = run("coupling/added_mass_weak.toml", "weak_above",
-                        "--set added_mass.end_time=2.0 --set added_mass.mass_ratio=1.05");
+                            "--set added_mass.end_time=2.0 --set added_mass.mass_ratio=1.05");
   EXPECT_EQ(above.code, 1);
   EXPECT_EQ(above.summary["status"], "failed");
   EXPECT_NE(above.summary["error"].get<std::string>().find("critical"), std::string::npos);

@@ -345,10 +345,11 @@ TEST(Analysis, RepeatColumnsAreFittedAsObservations) {
   // Montgomery's Example 6.1 again, as a table of 4 runs with the 3 replicates in three columns
   // (the layout of a Taguchi analysis with --repeats): the fit must use all 12 observations and give
   // the book's ANOVA, with pure error from the spread of the repeats and a lack-of-fit test.
-  const io::CsvTable table({"A", "B", "y1", "y2", "y3"}, {{"-1", "-1", "28", "25", "27"},
-                                                         {"1", "-1", "36", "32", "32"},
-                                                         {"-1", "1", "18", "19", "23"},
-                                                         {"1", "1", "31", "30", "29"}},
+  const io::CsvTable table({"A", "B", "y1", "y2", "y3"},
+                           {{"-1", "-1", "28", "25", "27"},
+                            {"1", "-1", "36", "32", "32"},
+                            {"-1", "1", "18", "19", "23"},
+                            {"1", "1", "31", "30", "29"}},
                            "repeats.csv");
   AnalysisOptions options;
   options.response = "y1";
@@ -377,7 +378,8 @@ TEST(Analysis, CategoricalFactorsGetAGeneralLinearModelOfTheirLevelMeans) {
   // level values (level 2 of A is the worst). As categorical factors the model fits each level mean:
   // in a balanced orthogonal array the fitted means are the raw level means and the adjusted SS of a
   // factor is sum_l n_l (mean_l - grand mean)^2.
-  const int l9[9][3] = {{1, 1, 1}, {1, 2, 2}, {1, 3, 3}, {2, 1, 2}, {2, 2, 3}, {2, 3, 1}, {3, 1, 3}, {3, 2, 1}, {3, 3, 2}};
+  const int l9[9][3] = {{1, 1, 1}, {1, 2, 2}, {1, 3, 3}, {2, 1, 2}, {2, 2, 3},
+                        {2, 3, 1}, {3, 1, 3}, {3, 2, 1}, {3, 3, 2}};
   const double a_effect[3] = {0.0, 5.0, 1.0}, b_effect[3] = {0.0, 1.0, 2.0}, c_effect[3] = {0.3, 0.0, 0.1};
   const double noise[3] = {-0.2, 0.05, 0.15};
   std::vector<std::vector<std::string>> rows;
@@ -385,8 +387,8 @@ TEST(Analysis, CategoricalFactorsGetAGeneralLinearModelOfTheirLevelMeans) {
   for (int r = 0; r < 9; ++r) {
     std::vector<std::string> row = {std::to_string(l9[r][0]), std::to_string(l9[r][1]), std::to_string(l9[r][2])};
     for (int k = 0; k < 3; ++k) {
-      const double y = 10.0 + a_effect[l9[r][0] - 1] + b_effect[l9[r][1] - 1] + c_effect[l9[r][2] - 1] +
-                       noise[k] * (1 + r % 3);
+      const double y =
+          10.0 + a_effect[l9[r][0] - 1] + b_effect[l9[r][1] - 1] + c_effect[l9[r][2] - 1] + noise[k] * (1 + r % 3);
       row.push_back(core::format_number(y));
       all.push_back(y);
     }
@@ -418,7 +420,8 @@ TEST(Analysis, CategoricalFactorsGetAGeneralLinearModelOfTheirLevelMeans) {
         count += 3;
       }
       const double mean = sum / count;
-      EXPECT_NEAR(g.factors[static_cast<std::size_t>(j)].fitted_means[static_cast<std::size_t>(level - 1)], mean, 1e-10);
+      EXPECT_NEAR(g.factors[static_cast<std::size_t>(j)].fitted_means[static_cast<std::size_t>(level - 1)], mean,
+                  1e-10);
       ss += count * (mean - grand) * (mean - grand);
     }
     EXPECT_EQ(g.anova[static_cast<std::size_t>(j)].df, 2.0);

@@ -26,7 +26,9 @@ fs::path scratch() {
 }
 
 Result run(const std::string& arguments) {
-  return bfsi::testing::run_process(BFSI_EXECUTABLE, arguments, scratch() / ("stderr_" + std::to_string(std::hash<std::string>{}(arguments)) + ".txt"));
+  return bfsi::testing::run_process(
+      BFSI_EXECUTABLE, arguments,
+      scratch() / ("stderr_" + std::to_string(std::hash<std::string>{}(arguments)) + ".txt"));
 }
 
 nlohmann::json read_json(const fs::path& path) {
@@ -104,13 +106,16 @@ TEST(SensitivityCli, SurrogateIndicesAnalyticAndSampledAndUncertainty) {
   }
   // A multilinear polynomial in uniform coded factors: V = sum over terms beta^2 / 3^order. For Eq. 27,
   // V_L = 3.24^2 / 3 over V = (3.24^2 + 1.7^2 + 2.8^2)/3 + (1.48^2 + 0.48^2 + 0.76^2)/9 + 0.6^2/27.
-  const double v = (3.24 * 3.24 + 1.7 * 1.7 + 2.8 * 2.8) / 3 + (1.48 * 1.48 + 0.48 * 0.48 + 0.76 * 0.76) / 9 + 0.36 / 27;
+  const double v =
+      (3.24 * 3.24 + 1.7 * 1.7 + 2.8 * 2.8) / 3 + (1.48 * 1.48 + 0.48 * 0.48 + 0.76 * 0.76) / 9 + 0.36 / 27;
   const auto analytic = read_json(json)["results"][0]["comparison"]["analytic"]["indices"];
   EXPECT_NEAR(analytic[0]["S1"].get<double>(), 3.24 * 3.24 / 3 / v, 1e-12);
 
   const auto ujson = scratch() / "uncertainty.json";
-  r = run("doe uncertainty --surrogate " + eq27 + " --dist L=normal:0.45:0.01 --dist W=uniform:0.018:0.022 --samples 20000 "
-          "--limit \"theta_max_deg>8\" --json " + ujson.string() + " --plots " + (scratch() / "uplots").string());
+  r = run("doe uncertainty --surrogate " + eq27 +
+          " --dist L=normal:0.45:0.01 --dist W=uniform:0.018:0.022 --samples 20000 "
+          "--limit \"theta_max_deg>8\" --json " +
+          ujson.string() + " --plots " + (scratch() / "uplots").string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto u = read_json(ujson)["results"][0];
   ASSERT_EQ(u["exceedances"].size(), 1u);
@@ -143,11 +148,14 @@ TEST(SensitivityCli, BadInputExitsWithTwoAndOneLine) {
   // A campaign file: a limit on a response it does not record, a distribution with a Morris design.
   const std::string base = kSource + "/cases/capsule/with_strip.toml";
   const std::string factor = "[[campaign.factor]]\nname = \"L\"\nkey = \"strip.length\"\nlow = 0.36\nhigh = 0.54\n";
-  std::ofstream(scratch() / "limit.toml") << "[campaign]\nbase = \"" << base << "\"\ndesign = \"monte-carlo\"\nruns = 4\n"
-                                          << "limits = [\"frequency_hz>3\"]\n" << factor;
+  std::ofstream(scratch() / "limit.toml")
+      << "[campaign]\nbase = \"" << base << "\"\ndesign = \"monte-carlo\"\nruns = 4\n"
+      << "limits = [\"frequency_hz>3\"]\n"
+      << factor;
   std::ofstream(scratch() / "morris.toml") << "[campaign]\nbase = \"" << base << "\"\ndesign = \"morris\"\nruns = 4\n"
                                            << factor << "distribution = \"normal\"\nmean = 0.45\nsd = 0.01\n";
-  std::ofstream(scratch() / "nosd.toml") << "[campaign]\nbase = \"" << base << "\"\ndesign = \"monte-carlo\"\nruns = 4\n"
+  std::ofstream(scratch() / "nosd.toml") << "[campaign]\nbase = \"" << base
+                                         << "\"\ndesign = \"monte-carlo\"\nruns = 4\n"
                                          << factor << "distribution = \"normal\"\nmean = 0.45\n";
   for (const char* name : {"limit.toml", "morris.toml", "nosd.toml"}) {
     const Result r = run("doe run " + (scratch() / name).string() + " --out " + (scratch() / "never").string());

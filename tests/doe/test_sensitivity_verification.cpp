@@ -68,10 +68,12 @@ TEST(SobolVerification, IshigamiFunction) {
   expect_index(s.second[2].index, 0.0, 0.02, "S23");
   EXPECT_NEAR(s.variance, v, 0.01 * v);
   for (std::size_t i = 0; i < 3; ++i) {
-    std::printf("Ishigami N = %zu: S%zu = %.4f [%.4f, %.4f], ST%zu = %.4f [%.4f, %.4f]\n", s.n_base, i + 1, s.first[i].value,
-                s.first[i].low, s.first[i].high, i + 1, s.total[i].value, s.total[i].low, s.total[i].high);
+    std::printf("Ishigami N = %zu: S%zu = %.4f [%.4f, %.4f], ST%zu = %.4f [%.4f, %.4f]\n", s.n_base, i + 1,
+                s.first[i].value, s.first[i].low, s.first[i].high, i + 1, s.total[i].value, s.total[i].low,
+                s.total[i].high);
   }
-  std::printf("Ishigami S13 = %.4f [%.4f, %.4f]\n", s.second[1].index.value, s.second[1].index.low, s.second[1].index.high);
+  std::printf("Ishigami S13 = %.4f [%.4f, %.4f]\n", s.second[1].index.value, s.second[1].index.low,
+              s.second[1].index.high);
 }
 
 TEST(SobolVerification, SobolGFunction) {
@@ -129,9 +131,9 @@ TEST(SobolVerification, QuadraticSurrogateAnalyticEqualsSampled) {
   const Model model = Model::parse("quadratic", {"L", "W", "CG"});
   Vector beta(static_cast<Eigen::Index>(model.n_terms()));
   for (std::size_t t = 0; t < model.n_terms(); ++t) beta(static_cast<Eigen::Index>(t)) = 0.0;
-  const std::pair<const char*, double> coefficients[] = {{"1", 11.5}, {"L", 3.2}, {"W", -1.7}, {"CG", 2.8},
-                                                         {"L:W", -0.5}, {"L:CG", 1.5}, {"W:CG", -0.8},
-                                                         {"L^2", 0.9}, {"W^2", -0.4}, {"CG^2", 1.2}};
+  const std::pair<const char*, double> coefficients[] = {{"1", 11.5},   {"L", 3.2},    {"W", -1.7},    {"CG", 2.8},
+                                                         {"L:W", -0.5}, {"L:CG", 1.5}, {"W:CG", -0.8}, {"L^2", 0.9},
+                                                         {"W^2", -0.4}, {"CG^2", 1.2}};
   for (const auto& [term, value] : coefficients) {
     ASSERT_LT(model.find(term), model.n_terms()) << term;
     beta(static_cast<Eigen::Index>(model.find(term))) = value;
@@ -142,7 +144,8 @@ TEST(SobolVerification, QuadraticSurrogateAnalyticEqualsSampled) {
     expect_index(sampled.first[i], exact.first[i].value, 0.01, "S of " + exact.factors[i]);
     expect_index(sampled.total[i], exact.total[i].value, 0.01, "ST of " + exact.factors[i]);
   }
-  for (std::size_t p = 0; p < exact.second.size(); ++p) expect_index(sampled.second[p].index, exact.second[p].index.value, 0.01, "S_ij");
+  for (std::size_t p = 0; p < exact.second.size(); ++p)
+    expect_index(sampled.second[p].index, exact.second[p].index.value, 0.01, "S_ij");
   // The closed form itself: V_L = 3.2^2/3 + (2/3 0.9)^2/5, V_{L,W} = 0.5^2/9.
   EXPECT_NEAR(exact.first[0].value * exact.variance, 3.2 * 3.2 / 3.0 + std::pow(0.6, 2) / 5.0, 1e-12);
   EXPECT_NEAR(exact.second[0].index.value * exact.variance, 0.25 / 9.0, 1e-12);

@@ -40,9 +40,9 @@ inline mesh::AirfoilSpec naca_study_mesh_spec(int refinement) {
 
 /// Options of a NACA 0012 run beyond the case file's settings.
 struct NacaOptions {
-  bool vortex_correction = false;     ///< far-field point vortex of the current lift
+  bool vortex_correction = false;      ///< far-field point vortex of the current lift
   double coefficient_tolerance = 0.0;  ///< stop when C_L and C_D vary less than this over 20 iterations
-  bool newton_krylov = false;  ///< Jacobian-free Newton-Krylov, 100 GMRES iterations to a drop of 0.01
+  bool newton_krylov = false;          ///< Jacobian-free Newton-Krylov, 100 GMRES iterations to a drop of 0.01
 };
 
 inline fluid::fv::Settings naca_settings(int max_iterations, const NacaOptions& options = {}) {

@@ -20,7 +20,9 @@ Primitive prim(double rho, double u, double v, double w, double p) {
   return x;
 }
 
-double max_diff(const State& a, const State& b) { return (a - b).cwiseAbs().maxCoeff(); }
+double max_diff(const State& a, const State& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
 
 }  // namespace
 
@@ -36,8 +38,8 @@ TEST(FvFlux, GasConversionsRoundTrip) {
 TEST(FvFlux, ConsistentWithThePhysicalFlux) {
   const Vector3 n = Vector3(0.3, -0.8, 0.52).normalized();
   for (double vg : {0.0, 37.0}) {
-    for (const Primitive& w : {prim(1.2, 100.0, 20.0, -5.0, 1e5), prim(0.5, -400.0, 50.0, 0.0, 3e4),
-                               prim(1.0, 700.0, 0.0, 0.0, 1e5)}) {
+    for (const Primitive& w :
+         {prim(1.2, 100.0, 20.0, -5.0, 1e5), prim(0.5, -400.0, 50.0, 0.0, 3e4), prim(1.0, 700.0, 0.0, 0.0, 1e5)}) {
       const State exact = euler_flux(w, n, vg, kGas);
       for (FluxScheme s : kSchemes) {
         const State f = convective_flux(s, w, w, n, vg, kGas, {});

@@ -17,15 +17,16 @@ TEST(FvNaca, ThreeMeshes) {
   fvtest::NacaOptions options;
   options.vortex_correction = true;
   options.coefficient_tolerance = 2e-6;  // C_L and C_D steady to 2e-6 over 20 iterations
-  options.newton_krylov = true;  // the defect correction needs over 300 iterations on the finest mesh
+  options.newton_krylov = true;          // the defect correction needs over 300 iterations on the finest mesh
   std::vector<fvtest::NacaResult> results;
   for (int level : {1, 2, 3}) {
     results.push_back(fvtest::run_naca(fvtest::naca_study_mesh_spec(level), 150, options));
     const auto& r = results.back();
-    std::cout << fmt::format("NACA 0012 level {}: {:6d} cells, {:3d} iterations (drop {:.1e}{}), {:.1f} s: "
-                             "CL {:.6f} (error {:+.3f} %), CD {:.6f}, CM {:.6f}\n",
-                             level, r.cells, r.iterations, r.residual_drop, r.converged ? ", converged" : "",
-                             r.seconds, r.lift, 100.0 * (r.lift / kNacaReferenceLift - 1.0), r.drag, r.moment);
+    std::cout << fmt::format(
+        "NACA 0012 level {}: {:6d} cells, {:3d} iterations (drop {:.1e}{}), {:.1f} s: "
+        "CL {:.6f} (error {:+.3f} %), CD {:.6f}, CM {:.6f}\n",
+        level, r.cells, r.iterations, r.residual_drop, r.converged ? ", converged" : "", r.seconds, r.lift,
+        100.0 * (r.lift / kNacaReferenceLift - 1.0), r.drag, r.moment);
   }
   std::vector<double> error;
   for (const auto& r : results) error.push_back(std::abs(r.lift - kNacaReferenceLift));

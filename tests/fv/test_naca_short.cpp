@@ -29,10 +29,10 @@ TEST(FvNacaShort, NewtonKrylovConvergesInFewerIterations) {
   fvtest::NacaOptions options;
   options.newton_krylov = true;
   const auto newton = fvtest::run_naca(fvtest::naca_mesh_spec(0), 150, options);
-  std::cout << fmt::format("NACA 0012 coarse: defect correction {} iterations ({:.2f} s), Newton-Krylov {} iterations "
-                           "({:.2f} s); CL {:.8f} / {:.8f}\n",
-                           defect.iterations, defect.seconds, newton.iterations, newton.seconds, defect.lift,
-                           newton.lift);
+  std::cout << fmt::format(
+      "NACA 0012 coarse: defect correction {} iterations ({:.2f} s), Newton-Krylov {} iterations "
+      "({:.2f} s); CL {:.8f} / {:.8f}\n",
+      defect.iterations, defect.seconds, newton.iterations, newton.seconds, defect.lift, newton.lift);
   EXPECT_TRUE(newton.converged);
   EXPECT_LT(newton.iterations, defect.iterations);
   EXPECT_NEAR(newton.lift, defect.lift, 1e-6);

@@ -44,9 +44,9 @@ TEST(FvSolver, FreeStreamIsPreservedOnDistortedMeshes) {
     int dim;
     mesh::CellType type;
   };
-  for (const Case c : {Case{2, mesh::CellType::triangle}, Case{2, mesh::CellType::quadrilateral},
-                       Case{3, mesh::CellType::tetrahedron}, Case{3, mesh::CellType::prism},
-                       Case{3, mesh::CellType::hexahedron}}) {
+  for (const Case c :
+       {Case{2, mesh::CellType::triangle}, Case{2, mesh::CellType::quadrilateral}, Case{3, mesh::CellType::tetrahedron},
+        Case{3, mesh::CellType::prism}, Case{3, mesh::CellType::hexahedron}}) {
     const mesh::Mesh m = distorted_box(c.dim, c.type, c.dim == 2 ? 12 : 5);
     for (FluxScheme flux : {FluxScheme::roe, FluxScheme::hllc, FluxScheme::ausm_up}) {
       Settings s = farfield_settings(c.dim);

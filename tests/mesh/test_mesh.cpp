@@ -14,7 +14,9 @@ using namespace bfsi::mesh;
 namespace {
 
 /// Sum over every cell of |sum of its outward area vectors|: zero for closed cells.
-double max_closure(const Mesh& m) { return assess_quality(m).max_closure_error; }
+double max_closure(const Mesh& m) {
+  return assess_quality(m).max_closure_error;
+}
 
 }  // namespace
 
@@ -138,7 +140,7 @@ TEST(Mesh, ChannelCylinderAndNacaGenerators) {
   double perimeter = 0.0;
   const Patch& wall = a.patch("wall");
   for (Index f = wall.first_face; f < wall.first_face + wall.n_faces; ++f) perimeter += a.face_area_magnitude(f);
-  EXPECT_NEAR(perimeter, 2.0 * 1.0194, 0.01);  // NACA 0012 perimeter is about 2.039 chords
+  EXPECT_NEAR(perimeter, 2.0 * 1.0194, 0.01);                    // NACA 0012 perimeter is about 2.039 chords
   EXPECT_NEAR(a.total_volume(), pi * 400.0, 0.03 * pi * 400.0);  // coarse polygonal far field
   EXPECT_FALSE(a.has_patch("unassigned"));
 }

@@ -28,7 +28,9 @@ struct RegressionCase {
   std::string name, command, file, options;
 };
 
-void PrintTo(const RegressionCase& c, std::ostream* out) { *out << c.command << " " << c.file << c.options; }
+void PrintTo(const RegressionCase& c, std::ostream* out) {
+  *out << c.command << " " << c.file << c.options;
+}
 
 std::vector<RegressionCase> regression_cases() {
   std::ifstream in(std::string(BFSI_SOURCE_DIR) + "/tests/regression/cases.txt");
@@ -55,7 +57,8 @@ void compare(const nlohmann::json& actual, const nlohmann::json& reference, cons
     }
   } else if (reference.is_array()) {
     ASSERT_TRUE(actual.is_array() && actual.size() == reference.size()) << path;
-    for (std::size_t i = 0; i < reference.size(); ++i) compare(actual[i], reference[i], path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < reference.size(); ++i)
+      compare(actual[i], reference[i], path + "[" + std::to_string(i) + "]");
   } else if (reference.is_number()) {
     ASSERT_TRUE(actual.is_number()) << path;
     const double a = actual.get<double>(), r = reference.get<double>();
@@ -72,9 +75,10 @@ TEST_P(Regression, SummaryMatchesTheReference) {
   const auto out = std::filesystem::temp_directory_path() / ("bfsi_regression_" + std::to_string(getpid())) / c.name;
   std::filesystem::remove_all(out);
   std::filesystem::create_directories(out.parent_path());
-  const auto result = bfsi::testing::run_process(
-      std::string("cd ") + BFSI_SOURCE_DIR + " && " + BFSI_EXECUTABLE,
-      "-q " + c.command + " " + c.file + " " + c.options + " --out " + out.string(), out.parent_path() / (c.name + ".err"));
+  const auto result =
+      bfsi::testing::run_process(std::string("cd ") + BFSI_SOURCE_DIR + " && " + BFSI_EXECUTABLE,
+                                 "-q " + c.command + " " + c.file + " " + c.options + " --out " + out.string(),
+                                 out.parent_path() / (c.name + ".err"));
   ASSERT_EQ(result.code, 0) << result.err;
   std::ifstream summary_file(out / "summary.json");
   std::ifstream reference_file(std::string(BFSI_SOURCE_DIR) + "/tests/regression/reference/" + c.name + ".json");
@@ -97,8 +101,7 @@ TEST(RegressionSelf, ComparisonDetectsAChange) {
   compare(changed, reference, "same");
   EXPECT_FALSE(::testing::Test::HasFailure());
   changed["responses"]["theta_max_deg"] = 8.3 * (1.0 + 1e-5);
-  EXPECT_NONFATAL_FAILURE(
-      { compare(changed, reference, "changed"); }, "against");
+  EXPECT_NONFATAL_FAILURE({ compare(changed, reference, "changed"); }, "against");
 }
 
 }  // namespace

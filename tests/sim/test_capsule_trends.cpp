@@ -23,11 +23,14 @@ nlohmann::json run(const std::string& case_name, const std::vector<std::string>&
   std::string tag = case_name;
   for (const auto& o : overrides) tag += "_" + o;
   for (char& c : tag) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  const io::RunFolder folder(std::filesystem::temp_directory_path() / "bfsi_trends" / tag, config, io::ExistingRun::replace);
+  const io::RunFolder folder(std::filesystem::temp_directory_path() / "bfsi_trends" / tag, config,
+                             io::ExistingRun::replace);
   return find_scenario("capsule").run(config, folder);
 }
 
-double response(const nlohmann::json& r, const char* name) { return r.at(name).get<double>(); }
+double response(const nlohmann::json& r, const char* name) {
+  return r.at(name).get<double>();
+}
 
 TEST(CapsuleTrends, BodyAloneDiverges) {
   // Fig. 15: the body alone leaves its initial 10 degrees and does not come back.

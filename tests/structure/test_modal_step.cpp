@@ -39,7 +39,8 @@ TEST(ModalStep, ManyStepsStayExact) {
   const double k = 1000.0, c = 0.5, h = 0.01;
   const auto coefficients = exact_step_coefficients(k, c, h);
   ModalValue state{0.0, 0.0, 0.0};
-  for (int n = 0; n < 1000; ++n) state = exact_step(coefficients, state, 3.0 + 0.5 * n * h, 3.0 + 0.5 * (n + 1) * h, k, c);
+  for (int n = 0; n < 1000; ++n)
+    state = exact_step(coefficients, state, 3.0 + 0.5 * n * h, 3.0 + 0.5 * (n + 1) * h, k, c);
   const ModalValue ref = reference(k, c, 0.0, 0.0, 3.0, 0.5, 10.0);
   EXPECT_NEAR(state.x, ref.x, 1e-12);
   EXPECT_NEAR(state.v, ref.v, 1e-10);

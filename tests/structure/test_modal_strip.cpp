@@ -6,9 +6,9 @@
 
 #include <cmath>
 
+#include "strip_test_util.hpp"
 #include "structure/modal_strip.hpp"
 #include "structure/strip_case.hpp"
-#include "strip_test_util.hpp"
 
 namespace bfsi::structure {
 namespace {

@@ -3,17 +3,16 @@
 
 #include <cmath>
 
+#include "strip_test_util.hpp"
 #include "structure/cantilever_modes.hpp"
 #include "structure/quadrature.hpp"
-#include "strip_test_util.hpp"
 
 namespace bfsi::structure {
 namespace {
 
 TEST(CantileverModes, FrequencyEquationRoots) {
   // Roots of cos x cosh x = -1 (e.g. Blevins, Formulas for natural frequency and mode shape, Table 8-1).
-  const double expected[] = {1.87510406871196, 4.69409113297418, 7.85475743823761, 10.9955407348755,
-                             14.1371683910465};
+  const double expected[] = {1.87510406871196, 4.69409113297418, 7.85475743823761, 10.9955407348755, 14.1371683910465};
   for (int i = 1; i <= 5; ++i) EXPECT_NEAR(cantilever_beta_l(i), expected[i - 1], 1e-12) << "mode " << i;
   for (int i = 1; i <= 50; ++i) {
     const double x = cantilever_beta_l(i);

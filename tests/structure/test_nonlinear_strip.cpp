@@ -6,10 +6,10 @@
 
 #include <cmath>
 
+#include "strip_test_util.hpp"
 #include "structure/modal_strip.hpp"
 #include "structure/nonlinear_strip.hpp"
 #include "structure/strip_case.hpp"
-#include "strip_test_util.hpp"
 
 namespace bfsi::structure {
 namespace {

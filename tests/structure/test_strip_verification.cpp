@@ -7,11 +7,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "strip_test_util.hpp"
 #include "structure/cantilever_modes.hpp"
 #include "structure/modal_strip.hpp"
 #include "structure/nonlinear_strip.hpp"
 #include "structure/strip_case.hpp"
-#include "strip_test_util.hpp"
 
 namespace bfsi::structure {
 namespace {
@@ -27,7 +27,8 @@ TEST(StripVerification, FeFrequenciesConvergeAtFourthOrder) {
     const double exact = analytic_modes(testing::flap_config(StripModelKind::modal, mode, 8)).omega[mode - 1];
     double previous = 0.0;
     for (int n : {8, 16, 32}) {
-      const double error = fe_modes(testing::flap_config(StripModelKind::fe_modal, mode, n)).omega[mode - 1] / exact - 1.0;
+      const double error =
+          fe_modes(testing::flap_config(StripModelKind::fe_modal, mode, n)).omega[mode - 1] / exact - 1.0;
       if (previous > 0.0) {
         const double order = std::log2(previous / error);
         std::printf("mode %d, %2d elements: error %.3e, observed order %.2f\n", mode, n, error, order);
@@ -102,7 +103,8 @@ struct SteadyBeam {
   // Integral of W over [0, L].
   double integral(double L) const {
     const double b = beta * L;
-    return particular * L + (c1 * std::sinh(b) + c2 * (std::cosh(b) - 1.0) + c3 * std::sin(b) + c4 * (1.0 - std::cos(b))) / beta;
+    return particular * L +
+           (c1 * std::sinh(b) + c2 * (std::cosh(b) - 1.0) + c3 * std::sin(b) + c4 * (1.0 - std::cos(b))) / beta;
   }
 };
 
@@ -113,10 +115,10 @@ SteadyBeam steady_beam(const StripConfig& config, double frequency, double load)
   out.particular = -load / (rhoA * frequency * frequency);
   const double bL = out.beta * L;
   Eigen::Matrix4d A;
-  A << 1, 0, 1, 0,                                                     // W(0) = 0
-      0, 1, 0, 1,                                                      // W'(0) = 0
-      std::cosh(bL), std::sinh(bL), -std::cos(bL), -std::sin(bL),      // W''(L) = 0
-      std::sinh(bL), std::cosh(bL), std::sin(bL), -std::cos(bL);       // W'''(L) = 0
+  A << 1, 0, 1, 0,                                                 // W(0) = 0
+      0, 1, 0, 1,                                                  // W'(0) = 0
+      std::cosh(bL), std::sinh(bL), -std::cos(bL), -std::sin(bL),  // W''(L) = 0
+      std::sinh(bL), std::cosh(bL), std::sin(bL), -std::cos(bL);   // W'''(L) = 0
   const Eigen::Vector4d c = A.partialPivLu().solve(Eigen::Vector4d(-out.particular, 0, 0, 0));
   out.c1 = c[0];
   out.c2 = c[1];
@@ -198,8 +200,8 @@ TEST(StripVerification, BaseExcitedCantilever) {
   }
   modal.set_modal_state(Vector::Zero(modes.n_modes()), velocity);
   const double period = 2.0 * M_PI / W, dt = period / 200.0;
-  const double shear_amplitude =
-      -(config.mass_per_length * config.length * amplitude - config.mass_per_length * W * W * beam.integral(config.length));
+  const double shear_amplitude = -(config.mass_per_length * config.length * amplitude -
+                                   config.mass_per_length * W * W * beam.integral(config.length));
   double worst_tip = 0.0, worst_shear = 0.0;
   for (int k = 1; k <= 600; ++k) {
     const double t = k * dt;
@@ -281,7 +283,8 @@ TEST(StripVerification, NonlinearEnergyInFreeVibration) {
   loads.tip_force = Vector2(0.0, 2.0 * config.bending_stiffness / (config.length * config.length));
   strip->solve_static(loads, BaseMotion{});
   const double e0 = strip->strain_energy();
-  const double period = 2.0 * M_PI / cantilever_omega(1, config.length, config.bending_stiffness, config.mass_per_length);
+  const double period =
+      2.0 * M_PI / cantilever_omega(1, config.length, config.bending_stiffness, config.mass_per_length);
   const double dt = period / 200.0;
   double worst = 0.0, lowest_tip = 1.0;
   int iterations = 0;
@@ -293,8 +296,10 @@ TEST(StripVerification, NonlinearEnergyInFreeVibration) {
     worst = std::max(worst, std::abs(energy / e0 - 1.0));
     lowest_tip = std::min(lowest_tip, strip->positions().back().y() / config.length);
   }
-  std::printf("nonlinear free vibration: max |E/E0 - 1| = %.3e over 3 periods; lowest tip %.3f L; %.1f Newton "
-              "iterations per step\n", worst, lowest_tip, iterations / 600.0);
+  std::printf(
+      "nonlinear free vibration: max |E/E0 - 1| = %.3e over 3 periods; lowest tip %.3f L; %.1f Newton "
+      "iterations per step\n",
+      worst, lowest_tip, iterations / 600.0);
   EXPECT_LT(worst, 5e-3);
   EXPECT_LT(lowest_tip, -0.3);  // it swings through to the other side
 }

@@ -16,24 +16,33 @@ namespace bfsi::fluid::fv {
 namespace {
 const std::vector<BoundaryType>& all_types() {
   static const std::vector<BoundaryType> types{
-      BoundaryType::farfield,  BoundaryType::inflow_total, BoundaryType::inflow_velocity,   BoundaryType::outflow_pressure,
-      BoundaryType::slip_wall, BoundaryType::symmetry,       BoundaryType::wall_adiabatic,
-      BoundaryType::wall_isothermal, BoundaryType::dirichlet};
+      BoundaryType::farfield,         BoundaryType::inflow_total,    BoundaryType::inflow_velocity,
+      BoundaryType::outflow_pressure, BoundaryType::slip_wall,       BoundaryType::symmetry,
+      BoundaryType::wall_adiabatic,   BoundaryType::wall_isothermal, BoundaryType::dirichlet};
   return types;
 }
 }  // namespace
 
 std::string to_string(BoundaryType type) {
   switch (type) {
-    case BoundaryType::farfield: return "farfield";
-    case BoundaryType::inflow_total: return "inflow_total";
-    case BoundaryType::inflow_velocity: return "inflow_velocity";
-    case BoundaryType::outflow_pressure: return "outflow_pressure";
-    case BoundaryType::slip_wall: return "slip_wall";
-    case BoundaryType::symmetry: return "symmetry";
-    case BoundaryType::wall_adiabatic: return "wall_adiabatic";
-    case BoundaryType::wall_isothermal: return "wall_isothermal";
-    case BoundaryType::dirichlet: return "dirichlet";
+    case BoundaryType::farfield:
+      return "farfield";
+    case BoundaryType::inflow_total:
+      return "inflow_total";
+    case BoundaryType::inflow_velocity:
+      return "inflow_velocity";
+    case BoundaryType::outflow_pressure:
+      return "outflow_pressure";
+    case BoundaryType::slip_wall:
+      return "slip_wall";
+    case BoundaryType::symmetry:
+      return "symmetry";
+    case BoundaryType::wall_adiabatic:
+      return "wall_adiabatic";
+    case BoundaryType::wall_isothermal:
+      return "wall_isothermal";
+    case BoundaryType::dirichlet:
+      return "dirichlet";
   }
   return "unknown";
 }
@@ -45,8 +54,8 @@ BoundaryType parse_boundary_type(const std::string& name) {
     names.push_back(to_string(t));
   }
   const auto guess = core::closest_match(name, names);
-  throw core::InputError(fmt::format("unknown boundary type '{}' ({}){}", name, fmt::join(names, ", "),
-                                     core::did_you_mean(guess)));
+  throw core::InputError(
+      fmt::format("unknown boundary type '{}' ({}){}", name, fmt::join(names, ", "), core::did_you_mean(guess)));
 }
 
 Primitive farfield_state(const Primitive& interior, const Primitive& freestream, const Vector3& n, double grid_speed,
@@ -81,12 +90,13 @@ Primitive farfield_vortex_state(const Primitive& freestream, const Vector3& r, d
   const double radius = std::hypot(r.x(), r.y());
   const double theta = std::atan2(r.y(), r.x());
   const double s = std::sin(theta - alpha_rad);
-  const double k = circulation * std::sqrt(std::max(1.0 - mach2, 0.0)) /
-                   (2.0 * std::numbers::pi * radius * (1.0 - mach2 * s * s));
+  const double k =
+      circulation * std::sqrt(std::max(1.0 - mach2, 0.0)) / (2.0 * std::numbers::pi * radius * (1.0 - mach2 * s * s));
   const Vector3 u(u_inf.x() + k * std::sin(theta), u_inf.y() - k * std::cos(theta), u_inf.z());
   const double ratio = 1.0 + 0.5 * (g - 1.0) * (u_inf.squaredNorm() - u.squaredNorm()) / c2_inf;  // (c / c_inf)^2
   Primitive w;
-  w << freestream[0] * std::pow(ratio, 1.0 / (g - 1.0)), u.x(), u.y(), u.z(), freestream[4] * std::pow(ratio, g / (g - 1.0));
+  w << freestream[0] * std::pow(ratio, 1.0 / (g - 1.0)), u.x(), u.y(), u.z(),
+      freestream[4] * std::pow(ratio, g / (g - 1.0));
   return w;
 }
 

@@ -23,9 +23,13 @@ std::string to_string(BoundaryType type);
 /// Parses the case-file names above; throws core::InputError with the list otherwise.
 BoundaryType parse_boundary_type(const std::string& name);
 /// True for the no-slip walls (viscous traction is reported on them).
-inline bool is_no_slip(BoundaryType t) { return t == BoundaryType::wall_adiabatic || t == BoundaryType::wall_isothermal; }
+inline bool is_no_slip(BoundaryType t) {
+  return t == BoundaryType::wall_adiabatic || t == BoundaryType::wall_isothermal;
+}
 /// True for every kind of wall (loads are integrated on them).
-inline bool is_wall(BoundaryType t) { return is_no_slip(t) || t == BoundaryType::slip_wall; }
+inline bool is_wall(BoundaryType t) {
+  return is_no_slip(t) || t == BoundaryType::slip_wall;
+}
 
 /// Characteristic far field (Blazek, Sec. 8.4): from the outgoing Riemann invariant of the interior
 /// state and the incoming one of the free stream, entropy and tangential velocity from the upwind side.

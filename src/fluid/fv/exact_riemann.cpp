@@ -56,7 +56,8 @@ Riemann1D exact_riemann(const Riemann1D& left, const Riemann1D& right, double ga
     const Riemann1D& k = left;
     const double c = std::sqrt(gamma * k.p / k.rho);
     if (ps > k.p) {  // left shock
-      const double speed = k.u - c * std::sqrt((gamma + 1.0) / (2.0 * gamma) * ps / k.p + (gamma - 1.0) / (2.0 * gamma));
+      const double speed =
+          k.u - c * std::sqrt((gamma + 1.0) / (2.0 * gamma) * ps / k.p + (gamma - 1.0) / (2.0 * gamma));
       if (s <= speed) return k;
       return {k.rho * (ps / k.p + g1) / (g1 * ps / k.p + 1.0), us, ps};
     }

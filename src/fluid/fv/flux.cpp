@@ -12,10 +12,14 @@ namespace bfsi::fluid::fv {
 
 std::string to_string(FluxScheme scheme) {
   switch (scheme) {
-    case FluxScheme::roe: return "roe";
-    case FluxScheme::hllc: return "hllc";
-    case FluxScheme::ausm_up: return "ausm_up";
-    case FluxScheme::rusanov: return "rusanov";
+    case FluxScheme::roe:
+      return "roe";
+    case FluxScheme::hllc:
+      return "hllc";
+    case FluxScheme::ausm_up:
+      return "ausm_up";
+    case FluxScheme::rusanov:
+      return "rusanov";
   }
   return "unknown";
 }
@@ -66,8 +70,8 @@ double harten(double lambda, double delta) {
 
 }  // namespace
 
-State preconditioned_roe_dissipation(const Primitive& left, const Primitive& right, const Vector3& n,
-                                     double grid_speed, double ur_floor, const IdealGas& gas, const FluxOptions& options) {
+State preconditioned_roe_dissipation(const Primitive& left, const Primitive& right, const Vector3& n, double grid_speed,
+                                     double ur_floor, const IdealGas& gas, const FluxOptions& options) {
   const RoeAverage a = roe_average(left, right, n, gas);
   const double q = a.vn - grid_speed;
   const double c2 = a.c * a.c;
@@ -98,11 +102,12 @@ State preconditioned_roe_dissipation(const Primitive& left, const Primitive& rig
   return s * (du - ea * e - ma * m) + (ea2 / b) * e + ma2 * m;
 }
 
-State roe_flux(const Primitive& left, const Primitive& right, const Vector3& n, double grid_speed,
-               const IdealGas& gas, const FluxOptions& options) {
+State roe_flux(const Primitive& left, const Primitive& right, const Vector3& n, double grid_speed, const IdealGas& gas,
+               const FluxOptions& options) {
   if (options.preconditioning_floor > 0.0) {
-    return 0.5 * (euler_flux(left, n, grid_speed, gas) + euler_flux(right, n, grid_speed, gas) -
-                  preconditioned_roe_dissipation(left, right, n, grid_speed, options.preconditioning_floor, gas, options));
+    return 0.5 *
+           (euler_flux(left, n, grid_speed, gas) + euler_flux(right, n, grid_speed, gas) -
+            preconditioned_roe_dissipation(left, right, n, grid_speed, options.preconditioning_floor, gas, options));
   }
   const RoeAverage a = roe_average(left, right, n, gas);
   const double delta = std::max(options.entropy_fix * a.c, 1e-300);
@@ -115,7 +120,8 @@ State roe_flux(const Primitive& left, const Primitive& right, const Vector3& n, 
   // swamp the entropy and shear waves, whose speed is |u| ~ M c.
   double z = 1.0;
   if (options.low_mach_fix) {
-    const double ml = velocity(left).norm() / sound_speed(left, gas), mr = velocity(right).norm() / sound_speed(right, gas);
+    const double ml = velocity(left).norm() / sound_speed(left, gas),
+                 mr = velocity(right).norm() / sound_speed(right, gas);
     z = std::min(1.0, std::max(ml, mr));
   }
   const double l1 = harten(q - a.c, delta), l4 = harten(q + a.c, delta);
@@ -138,13 +144,13 @@ State roe_flux(const Primitive& left, const Primitive& right, const Vector3& n, 
   diss[1] = s1 * (a.u - a.c * n.x()) + s4 * (a.u + a.c * n.x()) + s2 * a.u + s3 * (du - dvn * n.x());
   diss[2] = s1 * (a.v - a.c * n.y()) + s4 * (a.v + a.c * n.y()) + s2 * a.v + s3 * (dv - dvn * n.y());
   diss[3] = s1 * (a.w - a.c * n.z()) + s4 * (a.w + a.c * n.z()) + s2 * a.w + s3 * (dw - dvn * n.z());
-  diss[4] = s1 * (a.h - a.c * a.vn) + s4 * (a.h + a.c * a.vn) +
-            s2 * 0.5 * (a.u * a.u + a.v * a.v + a.w * a.w) + s3 * (a.u * du + a.v * dv + a.w * dw - a.vn * dvn);
+  diss[4] = s1 * (a.h - a.c * a.vn) + s4 * (a.h + a.c * a.vn) + s2 * 0.5 * (a.u * a.u + a.v * a.v + a.w * a.w) +
+            s3 * (a.u * du + a.v * dv + a.w * dw - a.vn * dvn);
   return 0.5 * (euler_flux(left, n, grid_speed, gas) + euler_flux(right, n, grid_speed, gas) - diss);
 }
 
-State hllc_flux(const Primitive& left, const Primitive& right, const Vector3& n, double grid_speed,
-                const IdealGas& gas, const FluxOptions&) {
+State hllc_flux(const Primitive& left, const Primitive& right, const Vector3& n, double grid_speed, const IdealGas& gas,
+                const FluxOptions&) {
   const RoeAverage a = roe_average(left, right, n, gas);
   const double cl = sound_speed(left, gas), cr = sound_speed(right, gas);
   const double vl = left[1] * n.x() + left[2] * n.y() + left[3] * n.z();
@@ -229,10 +235,14 @@ State rusanov_flux(const Primitive& left, const Primitive& right, const Vector3&
 State convective_flux(FluxScheme scheme, const Primitive& left, const Primitive& right, const Vector3& n,
                       double grid_speed, const IdealGas& gas, const FluxOptions& options) {
   switch (scheme) {
-    case FluxScheme::roe: return roe_flux(left, right, n, grid_speed, gas, options);
-    case FluxScheme::hllc: return hllc_flux(left, right, n, grid_speed, gas, options);
-    case FluxScheme::ausm_up: return ausm_up_flux(left, right, n, grid_speed, gas, options);
-    case FluxScheme::rusanov: return rusanov_flux(left, right, n, grid_speed, gas, options);
+    case FluxScheme::roe:
+      return roe_flux(left, right, n, grid_speed, gas, options);
+    case FluxScheme::hllc:
+      return hllc_flux(left, right, n, grid_speed, gas, options);
+    case FluxScheme::ausm_up:
+      return ausm_up_flux(left, right, n, grid_speed, gas, options);
+    case FluxScheme::rusanov:
+      return rusanov_flux(left, right, n, grid_speed, gas, options);
   }
   return roe_flux(left, right, n, grid_speed, gas, options);
 }

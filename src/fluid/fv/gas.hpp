@@ -22,15 +22,17 @@ struct IdealGas {
   double gamma = 1.4;
   double gas_constant = 287.058;  ///< J/(kg K)
   double prandtl = 0.72;
-  double mu_ref = 1.716e-5;       ///< Pa s at t_ref
-  double t_ref = 273.15;          ///< K
-  double sutherland = 110.4;      ///< K
+  double mu_ref = 1.716e-5;         ///< Pa s at t_ref
+  double t_ref = 273.15;            ///< K
+  double sutherland = 110.4;        ///< K
   bool constant_viscosity = false;  ///< mu = mu_ref everywhere (manufactured solutions, incompressible benchmarks)
 
   double cp() const { return gamma * gas_constant / (gamma - 1.0); }
 };
 
-inline Vector3 velocity(const Primitive& w) { return Vector3(w[1], w[2], w[3]); }
+inline Vector3 velocity(const Primitive& w) {
+  return Vector3(w[1], w[2], w[3]);
+}
 
 inline State to_conservative(const Primitive& w, const IdealGas& gas) {
   const double kinetic = 0.5 * (w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
@@ -47,8 +49,12 @@ inline Primitive to_primitive(const State& u, const IdealGas& gas) {
   return w;
 }
 
-inline double sound_speed(const Primitive& w, const IdealGas& gas) { return std::sqrt(gas.gamma * w[4] / w[0]); }
-inline double temperature(const Primitive& w, const IdealGas& gas) { return w[4] / (w[0] * gas.gas_constant); }
+inline double sound_speed(const Primitive& w, const IdealGas& gas) {
+  return std::sqrt(gas.gamma * w[4] / w[0]);
+}
+inline double temperature(const Primitive& w, const IdealGas& gas) {
+  return w[4] / (w[0] * gas.gas_constant);
+}
 /// Total enthalpy per unit mass, H = gamma/(gamma-1) p/rho + |u|^2/2.
 inline double total_enthalpy(const Primitive& w, const IdealGas& gas) {
   return gas.gamma / (gas.gamma - 1.0) * w[4] / w[0] + 0.5 * (w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
@@ -61,6 +67,8 @@ inline double viscosity(double t, const IdealGas& gas) {
 }
 
 /// Heat conductivity k = mu cp / Pr.
-inline double conductivity(double mu, const IdealGas& gas) { return mu * gas.cp() / gas.prandtl; }
+inline double conductivity(double mu, const IdealGas& gas) {
+  return mu * gas.cp() / gas.prandtl;
+}
 
 }  // namespace bfsi::fluid::fv

@@ -12,12 +12,18 @@ namespace {
 
 int vtk_type(mesh::CellType type) {
   switch (type) {
-    case mesh::CellType::triangle: return 5;
-    case mesh::CellType::quadrilateral: return 9;
-    case mesh::CellType::tetrahedron: return 10;
-    case mesh::CellType::hexahedron: return 12;
-    case mesh::CellType::prism: return 13;
-    case mesh::CellType::pyramid: return 14;
+    case mesh::CellType::triangle:
+      return 5;
+    case mesh::CellType::quadrilateral:
+      return 9;
+    case mesh::CellType::tetrahedron:
+      return 10;
+    case mesh::CellType::hexahedron:
+      return 12;
+    case mesh::CellType::prism:
+      return 13;
+    case mesh::CellType::pyramid:
+      return 14;
   }
   return 0;
 }

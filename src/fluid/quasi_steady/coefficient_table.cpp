@@ -36,8 +36,7 @@ CoefficientTable::CoefficientTable(std::vector<double> alpha_deg, std::vector<do
       std::adjacent_find(alpha_deg_.begin(), alpha_deg_.end()) != alpha_deg_.end()) {
     throw core::InputError(fmt::format("{}: incidences must rise strictly within [0, 180] deg", name));
   }
-  if (!std::is_sorted(mach_.begin(), mach_.end()) ||
-      std::adjacent_find(mach_.begin(), mach_.end()) != mach_.end()) {
+  if (!std::is_sorted(mach_.begin(), mach_.end()) || std::adjacent_find(mach_.begin(), mach_.end()) != mach_.end()) {
     throw core::InputError(fmt::format("{}: Mach numbers must rise strictly", name));
   }
 }

@@ -9,7 +9,7 @@ namespace bfsi::fluid::quasi_steady {
 /// Negative incidence uses the symmetry of an axisymmetric body: C(-a) = sign * C(a), with
 /// sign = -1 for odd coefficients (C_N, C_m) and +1 for even ones (C_A).
 class CoefficientTable {
-public:
+ public:
   CoefficientTable() = default;
   /// `values` holds n_mach rows of n_alpha values. Throws core::InputError on inconsistent sizes.
   CoefficientTable(std::vector<double> alpha_deg, std::vector<double> mach, std::vector<double> values, bool odd,
@@ -21,7 +21,7 @@ public:
   bool single_mach() const { return mach_.size() == 1; }
   double table_mach() const { return mach_.front(); }
 
-private:
+ private:
   std::vector<double> alpha_deg_, mach_, values_;
   bool odd_ = true;
 };

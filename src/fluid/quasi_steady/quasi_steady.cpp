@@ -8,7 +8,9 @@
 #include "core/error.hpp"
 
 namespace bfsi::fluid::quasi_steady {
-double FlowConfig::speed_of_sound() const { return std::sqrt(gamma * gas_constant * temperature); }
+double FlowConfig::speed_of_sound() const {
+  return std::sqrt(gamma * gas_constant * temperature);
+}
 
 double FlowConfig::viscosity() const {
   // Sutherland: mu = mu_ref (T/T_ref)^1.5 (T_ref + S)/(T + S), air: 1.716e-5 Pa s, 273.15 K, S = 110.4 K.
@@ -102,34 +104,60 @@ void declare_schema(io::Schema& schema) {
   schema.add_real("fluid.density", 1.16).positive().unit("kg/m^3").doc("Free-stream density (paper: 1.16)");
   schema.add_real("fluid.temperature", 288.15).positive().unit("K").doc("Free-stream static temperature");
 
-  schema.section("fluid.body", "Quasi-steady body aerodynamics: coefficient tables against incidence and Mach "
-                               "(defaults: a blunt cylinder of diameter 0.1 m, docs/quasi-steady.md).");
-  schema.add_real("fluid.body.reference_area", 7.853981633974483e-3).positive().unit("m^2")
+  schema.section("fluid.body",
+                 "Quasi-steady body aerodynamics: coefficient tables against incidence and Mach "
+                 "(defaults: a blunt cylinder of diameter 0.1 m, docs/quasi-steady.md).");
+  schema.add_real("fluid.body.reference_area", 7.853981633974483e-3)
+      .positive()
+      .unit("m^2")
       .doc("Reference area of the coefficients");
   schema.add_real("fluid.body.reference_length", 0.1).positive().unit("m").doc("Reference length of C_m and C_mq");
   schema.add_real("fluid.body.moment_reference", 0.1).unit("m").doc("Point of the C_m table, aft of the nose");
-  schema.add_reals("fluid.body.alpha_deg", {0, 5, 10, 15, 20, 30, 45, 60, 75, 90}).range(0, 180).min_size(2)
-      .unit("deg").doc("Incidences of the tables (rising, 0..180; negative ones by symmetry)");
-  schema.add_reals("fluid.body.mach", {0.4}).range(0, 0.95).min_size(1).unit("-")
+  schema.add_reals("fluid.body.alpha_deg", {0, 5, 10, 15, 20, 30, 45, 60, 75, 90})
+      .range(0, 180)
+      .min_size(2)
+      .unit("deg")
+      .doc("Incidences of the tables (rising, 0..180; negative ones by symmetry)");
+  schema.add_reals("fluid.body.mach", {0.4})
+      .range(0, 0.95)
+      .min_size(1)
+      .unit("-")
       .doc("Mach numbers of the tables (rising); one value: Prandtl-Glauert scaling");
-  schema.add_reals("fluid.body.cn", {0, 0.045, 0.11, 0.2, 0.32, 0.65, 1.45, 2.4, 3.1, 3.3}).min_size(2).unit("-")
+  schema.add_reals("fluid.body.cn", {0, 0.045, 0.11, 0.2, 0.32, 0.65, 1.45, 2.4, 3.1, 3.3})
+      .min_size(2)
+      .unit("-")
       .doc("Normal-force coefficient C_N, one row of alpha_deg per Mach");
-  schema.add_reals("fluid.body.ca", {1.05, 1.048, 1.04, 1.02, 0.99, 0.9, 0.7, 0.45, 0.2, 0.0}).min_size(2).unit("-")
+  schema.add_reals("fluid.body.ca", {1.05, 1.048, 1.04, 1.02, 0.99, 0.9, 0.7, 0.45, 0.2, 0.0})
+      .min_size(2)
+      .unit("-")
       .doc("Axial-force coefficient C_A (aft positive), one row of alpha_deg per Mach");
   schema.add_reals("fluid.body.cm", {0.0, 0.03506, 0.08, 0.12854, 0.16892, 0.14455, -0.51002, -2.22209, -4.1731, -4.95})
-      .min_size(2).unit("-").doc("Pitching-moment coefficient about moment_reference, nose-up positive");
+      .min_size(2)
+      .unit("-")
+      .doc("Pitching-moment coefficient about moment_reference, nose-up positive");
   schema.add_real("fluid.body.cmq", -1.0).unit("1/rad").doc("Pitch damping C_mq + C_m_alphadot, per q l/(2V)");
   schema.add_bool("fluid.body.prandtl_glauert", true).doc("Scale C_N and C_m of a one-Mach table to the flight Mach");
 
   schema.section("fluid.strip", "Quasi-steady strip loads: resistive forces on each segment.");
-  schema.add_real("fluid.strip.cd_normal", 2.0).non_negative().unit("-").doc("Crossflow drag coefficient of the section");
-  schema.add_real("fluid.strip.friction", 0.0).non_negative().unit("-")
+  schema.add_real("fluid.strip.cd_normal", 2.0)
+      .non_negative()
+      .unit("-")
+      .doc("Crossflow drag coefficient of the section");
+  schema.add_real("fluid.strip.friction", 0.0)
+      .non_negative()
+      .unit("-")
       .doc("Skin friction per face; 0: turbulent flat plate 0.074 Re^-0.2");
-  schema.add_real("fluid.strip.flutter_drag", 0.34).non_negative().unit("-")
+  schema.add_real("fluid.strip.flutter_drag", 0.34)
+      .non_negative()
+      .unit("-")
       .doc("Mean flutter drag per planform area, along the strip (calibrated to the paper's Table 1)");
-  schema.add_real("fluid.strip.wake_deficit", 0.3).range(0.0, 0.99).unit("-")
+  schema.add_real("fluid.strip.wake_deficit", 0.3)
+      .range(0.0, 0.99)
+      .unit("-")
       .doc("Velocity deficit of the base wake at the strip root");
-  schema.add_real("fluid.strip.wake_length", 0.2).non_negative().unit("m")
+  schema.add_real("fluid.strip.wake_length", 0.2)
+      .non_negative()
+      .unit("m")
       .doc("Decay length of the wake deficit along the strip");
 }
 

@@ -12,8 +12,8 @@ namespace bfsi::fluid::quasi_steady {
 /// The free stream: ideal gas at rest, the body flying at Mach `mach`.
 struct FlowConfig {
   double mach = 0.4;
-  double density = 1.16;         ///< kg/m^3
-  double temperature = 288.15;   ///< K
+  double density = 1.16;        ///< kg/m^3
+  double temperature = 288.15;  ///< K
   double gamma = 1.4;
   double gas_constant = 287.05;  ///< J/(kg K)
 
@@ -30,16 +30,16 @@ struct BodyAeroConfig {
   double moment_reference = 0.1;                 ///< m aft of the nose, where the C_m table is taken
   double cg = 0.1;                               ///< m aft of the nose
   CoefficientTable cn, ca, cm;
-  double cmq = -1.0;  ///< (C_mq + C_m_alphadot), per rad of q l / (2 V)
+  double cmq = -1.0;            ///< (C_mq + C_m_alphadot), per rad of q l / (2 V)
   bool prandtl_glauert = true;  ///< scale C_N, C_m of a one-Mach table to the flight Mach
 };
 
 struct StripAeroConfig {
-  double cd_normal = 2.0;       ///< crossflow drag coefficient of the strip section
-  double friction = 0.0;        ///< skin friction per face; 0: turbulent flat plate from the Reynolds number
-  double flutter_drag = 0.34;   ///< mean flutter drag per planform area, along the strip
-  double wake_deficit = 0.3;    ///< velocity deficit behind the base at the root (fraction)
-  double wake_length = 0.2;     ///< e-folding length of the deficit along the strip (m)
+  double cd_normal = 2.0;      ///< crossflow drag coefficient of the strip section
+  double friction = 0.0;       ///< skin friction per face; 0: turbulent flat plate from the Reynolds number
+  double flutter_drag = 0.34;  ///< mean flutter drag per planform area, along the strip
+  double wake_deficit = 0.3;   ///< velocity deficit behind the base at the root (fraction)
+  double wake_length = 0.2;    ///< e-folding length of the deficit along the strip (m)
 };
 
 struct QuasiSteadyConfig {
@@ -54,7 +54,7 @@ void declare_schema(io::Schema& schema);
 QuasiSteadyConfig config_from_case(const io::Case& config, double cg_from_nose);
 
 class QuasiSteady final : public FluidModel {
-public:
+ public:
   explicit QuasiSteady(QuasiSteadyConfig config);
 
   std::string name() const override { return "quasi_steady"; }
@@ -71,7 +71,7 @@ public:
   double friction_coefficient(double length) const;
   const QuasiSteadyConfig& config() const { return config_; }
 
-private:
+ private:
   QuasiSteadyConfig config_;
   double speed_;
   double compressibility_;  ///< Prandtl-Glauert factor beta_table / beta_flight, or 1
