@@ -30,7 +30,7 @@ CoupledModels::CoupledModels(const io::Case& config, bool with_strip)
       solid_side(flying),
       fluid_side(*fluid_model, strips.widths, strips.stations, solid_side.start()),
       scheme(coupling::settings_from_case(config), fluid_side, solid_side),
-      n_fields_(config.integer("simulation.fields")) {}
+      n_fields_(config.integer("simulation.flow_fields")) {}
 
 CoupledModels::Strips CoupledModels::make_strips(const io::Case& config, bool with_strip) {
   Strips s;

@@ -54,7 +54,7 @@ struct CoupledModels {
   nlohmann::json write_remeshings(const io::RunFolder& folder) const;
   /// Re-meshings so far (0 for other fluids).
   std::size_t remesh_count() const;
-  /// The finite-volume fluid's flow fields at `step` of `n_steps` when due: simulation.fields frames
+  /// The finite-volume fluid's flow fields at `step` of `n_steps` when due: simulation.flow_fields frames
   /// evenly over the run, the first at step 0 (the initial flow) and the last at the last step, as
   /// fields/flow_NNNNNN.vtu with fields/flow.pvd (ParaView); nothing for other fluids or 0 frames.
   void write_fields(const io::RunFolder& folder, long step, long n_steps);

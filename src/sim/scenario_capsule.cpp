@@ -165,7 +165,7 @@ void declare_capsule_schema(io::Schema& schema) {
       .unit("s")
       .doc("Responses (amplitude, frequency, means) from this time on");
   schema.add_integer("simulation.snapshots", 20).range(0, 10000).doc("Strip shapes written to strip_shapes.csv");
-  schema.add_integer("simulation.fields", 10)
+  schema.add_integer("simulation.flow_fields", 10)
       .range(0, 100000)
       .doc(
           "fluid.model = \"fv\": flow-field frames (fields/flow_*.vtu, fields/flow.pvd for ParaView) evenly over "

@@ -212,6 +212,13 @@ void declare_schema(io::Schema& schema) {
   schema.add_integer("fluid.fv.time.inner_iterations", 40)
       .range(1, 100000)
       .doc("Dual time: most pseudo-time iterations per physical step");
+  schema.add_real("fluid.fv.time.inner_cfl", 0.0)
+      .non_negative()
+      .unit("-")
+      .doc(
+          "Dual time: the CFL number each physical step's inner iteration starts from, ramped by cfl_growth to "
+          "cfl_max (0: cfl, the steady ramp's start). The physical time term keeps the inner system well "
+          "conditioned, so it can start higher than a steady solve");
   schema.add_real("fluid.fv.time.inner_tolerance", 1e-3)
       .positive()
       .unit("-")
@@ -332,6 +339,7 @@ Settings settings_from_case(const io::Case& config) {
   s.time_step = config.real("fluid.fv.time.time_step");
   s.steps = static_cast<int>(config.integer("fluid.fv.time.steps"));
   s.inner_iterations = static_cast<int>(config.integer("fluid.fv.time.inner_iterations"));
+  s.inner_cfl = config.real("fluid.fv.time.inner_cfl");
   s.inner_tolerance = config.real("fluid.fv.time.inner_tolerance");
   if (s.steps > 0 && s.time_step <= 0.0) {
     throw core::InputError(

@@ -101,6 +101,7 @@ struct Settings {
   int steps = 0;                  ///< unsteady: physical time steps (0: steady run)
   int inner_iterations = 40;      ///< dual time: most pseudo-time iterations per physical step
   double inner_tolerance = 1e-3;  ///< dual time: drop of the unsteady residual per physical step
+  double inner_cfl = 0.0;         ///< dual time: CFL each step's inner iteration starts from (0: cfl)
   LinearSolver linear_solver = LinearSolver::gmres;
   int krylov_iterations = 30;      ///< gmres: most iterations per pseudo-time step
   double krylov_tolerance = 0.05;  ///< gmres: relative drop of the linear residual

@@ -167,7 +167,8 @@ int DualTimeBdf2::step(Discretisation& problem, double t, double dt, DualTimeWar
   const int order = s.order;
   std::vector<State> rhs(n);
   double reference = 0.0;
-  double cfl = s.cfl;
+  const double cfl_start = s.inner_cfl > 0.0 ? s.inner_cfl : s.cfl;
+  double cfl = cfl_start;
   int inner = 0;
   const ConservativeValues& u = problem.state().conservative();
   auto level = [n](const std::vector<double>& values, int k, std::size_t c) {
@@ -199,7 +200,8 @@ int DualTimeBdf2::step(Discretisation& problem, double t, double dt, DualTimeWar
     }
     if (reference == 0.0 || (inner > 0 && norm < s.inner_tolerance * reference)) break;
     const int damped = problem.implicit_update(t_new, order, rhs, cfl, dt, bdf.a / dt);
-    cfl = damped > m.n_cells() / 100 ? std::max(s.cfl, 0.5 * cfl) : std::min(s.cfl_max, cfl * s.cfl_growth);
+    cfl = damped > m.n_cells() / 100 ? std::max(std::min(s.cfl, cfl_start), 0.5 * cfl)
+                                     : std::min(std::max(s.cfl_max, cfl_start), cfl * s.cfl_growth);
   }
   levels_.previous = u_n;  // becomes U^(n-1) of the next step
   levels_.volume_previous = levels_.volume_current;
