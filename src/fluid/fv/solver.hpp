@@ -61,8 +61,8 @@ class Solver {
 
   Primitive primitive(Index c) const { return problem_.state().primitive(c); }
   State conservative(Index c) const { return problem_.state().conservative(c); }
-  /// Every conservative value of every cell (the flow and any turbulence variables), cell-major as the
-  /// state stores them.
+  /// Every conservative value of every cell (the flow and any turbulence variables), variable-major as the
+  /// state stores them (structure of arrays: variable k of cell c at k n_cells + c).
   const std::vector<double>& conservative_values() const { return problem_.state().conservative().data(); }
   const Primitive& freestream() const { return problem_.freestream(); }
 
