@@ -34,11 +34,16 @@ Mesh bent_flap_mesh() {
   return m;
 }
 
+/// The smooth field the transfer tests sample, as a function of position.
+double smooth(const Vector3& x) {
+  return 1.2 + 0.3 * std::sin(60 * x.x()) * std::cos(40 * x.y());
+}
+
 std::vector<double> smooth_field(const Mesh& m) {
   std::vector<double> u(std::size_t(m.n_cells()));
   for (Index c = 0; c < m.n_cells(); ++c) {
     const Vector3& x = m.cell_centre(c);
-    u[std::size_t(c)] = 1.2 + 0.3 * std::sin(60 * x.x()) * std::cos(40 * x.y());
+    u[std::size_t(c)] = smooth(x);
   }
   return u;
 }
@@ -92,7 +97,7 @@ TEST(Remesh, TransferOntoTheNewMeshConservesAndMakesNoNewExtrema) {
       EXPECT_GE(vc, lo - 1e-12);
       EXPECT_LE(vc, hi + 1e-12);
       const Vector3& x = fresh.cell_centre(c);
-      err += fresh.cell_volume(c) * std::abs(vc - (1.2 + 0.3 * std::sin(60 * x.x()) * std::cos(40 * x.y())));
+      err += fresh.cell_volume(c) * std::abs(vc - smooth(x));
       area += fresh.cell_volume(c);
     }
     EXPECT_NEAR(total, total_old, 1e-13 * total_old) << "order " << order;
