@@ -15,6 +15,10 @@ bfsi_add_test(test_fv_ale
   SOURCES test_ale.cpp test_fv_fluid_model.cpp test_plate_interface.cpp test_transfer.cpp
   DEPS bfsi_fluid
   LABELS verification)
+bfsi_add_test(test_fv_urans
+  SOURCES test_urans.cpp
+  DEPS bfsi_fluid
+  LABELS verification)
 bfsi_add_test(test_fv_naca_short
   SOURCES test_naca_short.cpp
   DEPS bfsi_fluid

@@ -11,9 +11,12 @@
 #include "fluid/fv/solver.hpp"
 #include "fluid/fv/turbulence.hpp"
 #include "mesh/flat_plate.hpp"
+#include "small_plate_case.hpp"
 
 using namespace bfsi;
 using namespace bfsi::fluid::fv;
+using bfsi::fluid::fv::testing::plate_mesh;
+using bfsi::fluid::fv::testing::plate_settings;
 
 TEST(SstKernels, WallOmegaIsMentersSixtyNuOverBetaY2) {
   // 60 * 1.8e-5 / (1.2 * 0.075 * 1e-10) = 1.2e8
@@ -165,50 +168,6 @@ TEST(WallFunctions, StandardWallFunctionInEquilibrium) {
   EXPECT_DOUBLE_EQ(none.tau_w, mu * 10.0 / 1e-4);
   EXPECT_EQ(none.epsilon, 0.0);
 }
-
-namespace {
-
-mesh::Mesh plate_mesh() {
-  mesh::FlatPlateSpec spec;
-  spec.cells_runup = 4;
-  spec.cells_plate = 12;
-  spec.cells_normal = 16;
-  return mesh::Mesh(mesh::generate_flat_plate(spec));
-}
-
-Settings plate_settings() {
-  Settings s;
-  s.viscous = true;
-  s.order = 1;
-  s.freestream.mach = 0.2;
-  s.freestream.temperature = 300.0;
-  s.freestream.pressure = 114454.65;
-  s.turbulence.model = TurbulenceModel::sst;
-  s.turbulence.intensity = 3.873e-4;
-  s.turbulence.viscosity_ratio = 0.009;
-  s.cfl = 50.0;
-  s.threads = 1;
-  const std::pair<const char*, BoundaryType> patches[] = {{"inflow", BoundaryType::inflow_total},
-                                                          {"outflow", BoundaryType::outflow_pressure},
-                                                          {"top", BoundaryType::farfield},
-                                                          {"symmetry", BoundaryType::symmetry},
-                                                          {"plate", BoundaryType::wall_adiabatic}};
-  for (const auto& [name, type] : patches) {
-    BoundarySpec b;
-    b.patch = name;
-    b.type = type;
-    if (type == BoundaryType::outflow_pressure) b.pressure = s.freestream.pressure;
-    if (type == BoundaryType::inflow_total) {
-      const double ratio = 1.0 + 0.2 * 0.04;
-      b.pressure = s.freestream.pressure * std::pow(ratio, 3.5);
-      b.temperature = 300.0 * ratio;
-    }
-    s.boundaries.push_back(b);
-  }
-  return s;
-}
-
-}  // namespace
 
 TEST(SstTransport, StartsFromTheFreestreamAndKeepsIt) {
   const mesh::Mesh m = plate_mesh();

@@ -107,6 +107,14 @@ void Discretisation::initialise_turbulence() {
   state_changed();
 }
 
+Index Discretisation::begin_physical_step(const PhysicalStep& step) {
+  return turbulence_ ? turbulence_->begin_physical_step(step) : 0;
+}
+
+void Discretisation::end_physical_step() {
+  if (turbulence_) turbulence_->end_physical_step();
+}
+
 ResidualNorms Discretisation::residual_norms() const {
   // Serial sums in cell order: the norms, and so the convergence decisions, do not depend on the
   // number of threads. (A decomposed mesh reduces them over the ranks here.)

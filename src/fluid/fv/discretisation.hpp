@@ -46,6 +46,11 @@ class Discretisation {
   const TurbulenceTransport* turbulence() const { return turbulence_.get(); }
   /// The free-stream turbulence in every cell (after the flow variables were set).
   void initialise_turbulence();
+  /// The physical time term of a dual-time step in the turbulence equations (the flow's is the
+  /// integrator's), until end_physical_step(); no-op without a turbulence model. Returns the cells that
+  /// take BDF1 for positivity (TurbulenceTransport::begin_physical_step).
+  Index begin_physical_step(const PhysicalStep& step);
+  void end_physical_step();
 
   /// Recomputes the geometric data of the residual after the mesh's nodes moved. Throws
   /// core::RuntimeError naming the first cell the motion left invalid.

@@ -113,7 +113,7 @@ void declare_schema(io::Schema& schema) {
   schema.add_bool("fluid.fv.viscous", false).doc("Laminar Navier-Stokes (true) or Euler (false)");
   schema.add_integer("fluid.fv.threads", 0).range(0, 1024).doc("OpenMP threads; 0: the default");
 
-  schema.section("fluid.fv.turbulence", "RANS turbulence model (steady implicit runs; docs/fv.md).");
+  schema.section("fluid.fv.turbulence", "RANS turbulence model (steady implicit and dual-time bdf2 runs; docs/fv.md).");
   schema.add_string("fluid.fv.turbulence.model", "none")
       .choices(turbulence_model_names())
       .doc(
@@ -369,10 +369,10 @@ Settings settings_from_case(const io::Case& config) {
   if (s.turbulence.enabled()) {
     if (!s.viscous)
       throw core::InputError(config.describe("fluid.fv.turbulence.model", "a turbulence model needs viscous = true"));
-    if (s.scheme != TimeScheme::implicit) {
-      throw core::InputError(
-          config.describe("fluid.fv.turbulence.model",
-                          "turbulence is implemented for steady implicit runs (scheme = \"implicit\") only"));
+    if (s.scheme == TimeScheme::explicit_rk3) {
+      throw core::InputError(config.describe(
+          "fluid.fv.turbulence.model",
+          "the turbulence equations are solved implicitly: use scheme = \"implicit\" (steady) or \"bdf2\" (unsteady)"));
     }
     if (!(s.freestream.mach > 0.0)) {
       throw core::InputError(config.describe(

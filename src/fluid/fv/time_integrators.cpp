@@ -2,7 +2,9 @@
 #include "fluid/fv/time_integrators.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -174,6 +176,36 @@ int DualTimeBdf2::step(Discretisation& problem, double t, double dt, DualTimeWar
   auto level = [n](const std::vector<double>& values, int k, std::size_t c) {
     return values[static_cast<std::size_t>(k) * n + c];
   };
+  // The turbulence equations take their physical time term from the same levels (loosely coupled).
+  PhysicalStep physical{bdf.a, bdf.b, bdf.c, dt, u_n, {}};
+  if (bdf.c != 0.0) physical.u_previous = levels_.previous;
+  problem.begin_physical_step(physical);
+  struct EndPhysicalStep {  // also when the step throws
+    Discretisation& problem;
+    ~EndPhysicalStep() { problem.end_physical_step(); }
+  };
+  std::optional<EndPhysicalStep> physical_scope{std::in_place, problem};
+  // A density residual at round-off of the free-stream mass flux per unit volume, or of rho / dt (the
+  // time term's own), is converged (as in solve_steady). Turbulent runs also converge each turbulence equation,
+  // relative to its own first inner iteration (a fluid at rest has no density residual while its turbulence decays),
+  // down to round-off of rho phi / dt.
+  const Primitive& inf = problem.freestream();
+  const double round_off =
+      1e-13 * inf[0] * ((velocity(inf).norm() + sound_speed(inf, s.gas)) / s.reference_length + 1.0 / dt);
+  const bool turbulent = problem.turbulence() != nullptr;
+  constexpr int kFirstTurbulent = TurbulenceTransport::kK;
+  std::array<double, 2> turbulence_reference{}, turbulence_floor{};
+  auto rms = [n](auto&& value_of) {
+    double sum = 0.0;
+    for (std::size_t c = 0; c < n; ++c) sum += value_of(c) * value_of(c);
+    return std::sqrt(sum / static_cast<double>(n));
+  };
+  if (turbulent) {
+    for (int v = 0; v < 2; ++v) {
+      turbulence_floor[static_cast<std::size_t>(v)] =
+          1e-12 / dt * rms([&](std::size_t c) { return level(u_n, kFirstTurbulent + v, c); });
+    }
+  }
   for (; inner < s.inner_iterations; ++inner) {
     problem.evaluate(t_new, order);
     double sum = 0.0;
@@ -198,11 +230,22 @@ int DualTimeBdf2::step(Discretisation& problem, double t, double dt, DualTimeWar
       reference = warm.reference != nullptr && *warm.reference > 0.0 ? *warm.reference : norm;
       if (warm.reference != nullptr) *warm.reference = reference;
     }
-    if (reference == 0.0 || (inner > 0 && norm < s.inner_tolerance * reference)) break;
+    bool converged = reference == 0.0 || (inner > 0 && (norm <= round_off || norm < s.inner_tolerance * reference));
+    for (int v = 0; turbulent && v < 2; ++v) {
+      const auto vi = static_cast<std::size_t>(v);
+      const ResidualValues& r = problem.residual().values;
+      const double turbulence_norm =
+          rms([&](std::size_t c) { return r(kFirstTurbulent + v, static_cast<Index>(c)) / volume_new[c]; });
+      if (inner == 0) turbulence_reference[vi] = turbulence_norm;
+      converged = converged && (turbulence_norm <= turbulence_floor[vi] ||
+                                (inner > 0 && turbulence_norm < s.inner_tolerance * turbulence_reference[vi]));
+    }
+    if (converged) break;
     const int damped = problem.implicit_update(t_new, order, rhs, cfl, dt, bdf.a / dt);
     cfl = damped > m.n_cells() / 100 ? std::max(std::min(s.cfl, cfl_start), 0.5 * cfl)
                                      : std::min(std::max(s.cfl_max, cfl_start), cfl * s.cfl_growth);
   }
+  physical_scope.reset();
   levels_.previous = u_n;  // becomes U^(n-1) of the next step
   levels_.volume_previous = levels_.volume_current;
   levels_.volume_current = volume_new;

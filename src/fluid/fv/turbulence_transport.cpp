@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
+
 namespace bfsi::fluid::fv {
 
 namespace {
@@ -84,6 +86,42 @@ void TurbulenceTransport::compute_geometry() {
 void TurbulenceTransport::mesh_moved() {
   wall_.update();
   compute_geometry();
+}
+
+Index TurbulenceTransport::begin_physical_step(const PhysicalStep& step) {
+  const auto n = static_cast<std::size_t>(mesh_.n_cells());
+  BFSI_REQUIRE(step.dt > 0.0 && step.u_n.size() >= (kOmega + 1) * n &&
+                   (step.c == 0.0 || step.u_previous.size() == step.u_n.size()),
+               core::LogicError("TurbulenceTransport: a physical step whose levels do not fit the mesh"));
+  time_diag_.assign(n, 0.0);
+  time_rhs_[0].assign(n, 0.0);
+  time_rhs_[1].assign(n, 0.0);
+  Index first_order = 0;
+  for (std::size_t c = 0; c < n; ++c) {
+    const double phi_n[2] = {step.u_n[kK * n + c] / step.u_n[c], step.u_n[kOmega * n + c] / step.u_n[c]};
+    double diag = step.a, rhs[2] = {step.b * phi_n[0], step.b * phi_n[1]};
+    if (step.c != 0.0) {
+      const double rho = step.u_previous[c];
+      rhs[0] -= step.c * step.u_previous[kK * n + c] / rho;
+      rhs[1] -= step.c * step.u_previous[kOmega * n + c] / rho;
+      if (!(rhs[0] >= 0.0 && rhs[1] >= 0.0)) {
+        diag = 1.0;
+        rhs[0] = phi_n[0];
+        rhs[1] = phi_n[1];
+        ++first_order;
+      }
+    }
+    time_diag_[c] = diag / step.dt;
+    time_rhs_[0][c] = rhs[0] / step.dt;
+    time_rhs_[1][c] = rhs[1] / step.dt;
+  }
+  return first_order;
+}
+
+void TurbulenceTransport::end_physical_step() {
+  time_diag_.clear();
+  time_rhs_[0].clear();
+  time_rhs_[1].clear();
 }
 
 void TurbulenceTransport::initialise(FlowState& state) const {
@@ -169,7 +207,7 @@ void TurbulenceTransport::prepare_k_epsilon(const FlowState& state, const Gradie
       if (mesh_.neighbour(f) >= 0 || !is_no_slip(boundaries_.type(f))) continue;
       const Vector3 n = mesh_.face_area(f) / mesh_.face_area_magnitude(f);
       const double y = normal_distance(f, c);
-      const Vector3 u = velocity(wc);
+      const Vector3 u = velocity(wc) - boundaries_.wall_velocity(f);  // relative to a moving wall
       const double tangential = (u - u.dot(n) * n).norm();
       const double mu = viscosity(temperature(wc, gas_), gas_);
       const WallFunction wf = wall_function(rho, mu, k, tangential, y);
@@ -276,6 +314,12 @@ void TurbulenceTransport::assemble(const FlowState& state, std::span<const doubl
     const double phi[2] = {w(kK, c), w(kOmega, c)};
     double diag[2] = {volume * rho * rate_[0][i], volume * rho * rate_[1][i]};
     double rhs[2] = {volume * source_[0][i], volume * source_[1][i]};
+    if (!time_diag_.empty()) {
+      for (int v = 0; v < 2; ++v) {
+        diag[v] += volume * rho * time_diag_[i];
+        rhs[v] += volume * rho * time_rhs_[v][i];
+      }
+    }
     double off[2] = {0.0, 0.0};  // sum of the off-diagonal coefficients times the neighbours' values
     const auto faces = mesh_.cell_faces(c);
     const auto signs = mesh_.cell_face_signs(c);

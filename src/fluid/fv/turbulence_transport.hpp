@@ -17,6 +17,16 @@
 
 namespace bfsi::fluid::fv {
 
+/// The physical time levels of one dual-time (BDF) step as the turbulence equations take them, in the
+/// convective form of their fluxes: rho^(n+1) V^(n+1) (a phi^(n+1) - b phi^n + c phi^(n-1)) / dt, with
+/// phi = k, omega or epsilon per unit mass (docs/fv.md, "Turbulence in dual time").
+struct PhysicalStep {
+  double a = 1.0, b = 1.0, c = 0.0;  ///< BDF coefficients of U^(n+1), U^n and U^(n-1)
+  double dt = 0.0;
+  std::span<const double> u_n;         ///< U^n, every variable, structure of arrays
+  std::span<const double> u_previous;  ///< U^(n-1); empty for BDF1
+};
+
 /// k-omega SST or k-epsilon on a mesh. The unknowns are variables kNumVars (rho k) and kNumVars + 1
 /// (rho omega or rho epsilon) of the flow state. The discrete equations, per cell c with volume V and the face mass
 /// fluxes m_f of the flow's Riemann fluxes (phi = k or omega per unit mass):
@@ -60,6 +70,14 @@ class TurbulenceTransport {
   /// rho_c V / dtau_c (phi_new - phi_old) with the new density and the flow's local time steps.
   void update(FlowState& state, const PseudoTimeOperator& pseudo_time);
 
+  /// Adds the physical time term of a dual-time step to the equations until end_physical_step(): per
+  /// cell the diagonal rho V a / dt (with the current rho and V) and the right side rho V (b phi^n -
+  /// c phi^(n-1)) / dt. A cell where that right side would be negative (phi fell by more than b / c
+  /// over the last step) takes BDF1 there, rho V (phi^(n+1) - phi^n) / dt, so that positivity holds by
+  /// construction. Returns the number of such cells.
+  Index begin_physical_step(const PhysicalStep& step);
+  void end_physical_step();
+
   /// mu_t per cell (from the last prepare()).
   std::span<const double> eddy_viscosity() const { return mu_t_; }
   double blending_f1(Index c) const { return f1_[static_cast<std::size_t>(c)]; }
@@ -100,6 +118,9 @@ class TurbulenceTransport {
   // The operator without its time term: per cell diagonal and right side, per face the coefficients of
   // the neighbour in the owner's row and of the owner in the neighbour's row (both >= 0, entering with -).
   std::vector<double> diag_[2], rhs_[2], owner_row_[2], neighbour_row_[2];
+  // The physical time term of the current dual-time step (empty outside one): per cell the coefficient
+  // of rho V phi^(n+1) and the explicit part of phi, per unit mass.
+  std::vector<double> time_diag_, time_rhs_[2];
 };
 
 }  // namespace bfsi::fluid::fv
