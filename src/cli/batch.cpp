@@ -137,4 +137,27 @@ std::vector<BatchResult> run_batch(const std::vector<BatchJob>& batch, int jobs,
   return results;
 }
 
+std::string resolved_for_folder(const io::Case& loaded, const std::string& file, const std::string& name_key,
+                                const std::string& base_key, const std::filesystem::path& root) {
+  namespace fs = std::filesystem;
+  const auto quoted = [](const std::string& text) {
+    std::string out = "\"";
+    for (const char c : text) {
+      if (c == '"' || c == '\\') out += '\\';
+      out += c;
+    }
+    return out + "\"";
+  };
+  const fs::path base = fs::path(loaded.string(base_key));
+  fs::path shown = base;
+  if (base.is_relative()) {
+    const fs::path absolute = fs::absolute(fs::path(file).parent_path() / base).lexically_normal();
+    shown = absolute.lexically_relative(fs::absolute(root).lexically_normal());
+    if (shown.empty()) shown = absolute;
+  }
+  std::vector<std::string> sets = {base_key + "=" + quoted(shown.generic_string())};
+  if (loaded.string(name_key).empty()) sets.push_back(name_key + "=" + quoted(fs::path(file).stem().string()));
+  return loaded.schema().load_text(loaded.to_toml(), file, sets).to_toml();
+}
+
 }  // namespace bfsi::cli

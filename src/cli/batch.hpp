@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "io/schema.hpp"
+
 namespace bfsi::cli {
 
 /// One run of a batch: `bfsi run case_file --set overrides... --out folder`.
@@ -30,5 +32,12 @@ std::vector<BatchResult> run_batch(const std::vector<BatchJob>& batch, int jobs,
 
 /// True if `folder` holds a summary of a finished run of exactly this job (same case file and overrides).
 bool finished_before(const BatchJob& job);
+
+/// The resolved text (every default filled in) of a study or campaign file `loaded` from `file`, as
+/// kept in its output folder `root`: `name_key` set to the file's stem when empty, and `base_key` (the
+/// base case, relative to `file`) rewritten relative to `root`, so that the report shows the base case
+/// as seen from its folder and the resolved file runs again from there.
+std::string resolved_for_folder(const io::Case& loaded, const std::string& file, const std::string& name_key,
+                                const std::string& base_key, const std::filesystem::path& root);
 
 }  // namespace bfsi::cli

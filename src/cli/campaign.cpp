@@ -51,6 +51,26 @@ double response_of(const BatchResult& result, const std::string& name) {
   return responses[name].get<double>();
 }
 
+/// The design of the campaign (deterministic: a random design draws from campaign.seed).
+doe::Design design_of(const io::Case& campaign, const std::vector<FactorKey>& factors) {
+  doe::DesignSpec spec;
+  spec.type = campaign.string("campaign.design");
+  for (const auto& f : factors) spec.factors.push_back(f.factor);
+  spec.options.replicates = static_cast<int>(campaign.integer("campaign.replicates"));
+  spec.options.center_points = static_cast<int>(campaign.integer("campaign.center_points"));
+  spec.options.randomize = campaign.boolean("campaign.randomize");
+  spec.options.seed = static_cast<std::uint64_t>(campaign.integer("campaign.seed"));
+  spec.array = campaign.string("campaign.array");
+  spec.runs = static_cast<std::size_t>(campaign.integer("campaign.runs"));
+  spec.fraction = static_cast<std::size_t>(campaign.integer("campaign.fraction"));
+  set_sensitivity_spec(campaign, spec);
+  return doe::build_design(spec);
+}
+
+double number_or_nan(const std::string& text) {
+  return text.empty() ? std::nan("") : std::stod(text);
+}
+
 }  // namespace
 
 io::Schema campaign_schema() {
@@ -92,22 +112,12 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
   const auto& common = campaign.strings("campaign.set");
   case_schema.load_file(base, common);  // the base case must be valid before anything runs
 
-  doe::DesignSpec spec;
-  spec.type = campaign.string("campaign.design");
-  for (const auto& f : factors) spec.factors.push_back(f.factor);
-  spec.options.replicates = static_cast<int>(campaign.integer("campaign.replicates"));
-  spec.options.center_points = static_cast<int>(campaign.integer("campaign.center_points"));
-  spec.options.randomize = campaign.boolean("campaign.randomize");
-  spec.options.seed = static_cast<std::uint64_t>(campaign.integer("campaign.seed"));
-  spec.array = campaign.string("campaign.array");
-  spec.runs = static_cast<std::size_t>(campaign.integer("campaign.runs"));
-  spec.fraction = static_cast<std::size_t>(campaign.integer("campaign.fraction"));
-  set_sensitivity_spec(campaign, spec);
-  const doe::Design design = doe::build_design(spec);
+  const doe::Design design = design_of(campaign, factors);
 
   const std::filesystem::path root =
       out.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem() : std::filesystem::path(out);
-  io::write_atomic(root / "campaign.resolved.toml", campaign.to_toml());
+  io::write_atomic(root / "campaign.resolved.toml",
+                   resolved_for_folder(campaign, file, "campaign.name", "campaign.base", root));
   io::write_atomic(root / "design.csv", design.to_table().to_csv());
 
   // The design runs, then the nominal point and the check points.
@@ -171,19 +181,43 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
   }
   io::write_atomic(root / "results.csv", io::CsvTable(header, rows).to_csv());
 
-  // Analysis of each response on the design runs; the model predicts the nominal and check points.
+  write_campaign_report(root);
+  log->info("campaign: {} runs, {} failed; report {}", batch.size(), failed, (root / "report.md").string());
+  return failed == 0 ? 0 : 1;
+}
+
+std::filesystem::path write_campaign_report(const std::filesystem::path& root) {
+  auto log = core::logger("campaign");
+  const std::string resolved = (root / "campaign.resolved.toml").string();
+  const io::Case campaign = campaign_schema().load_file(resolved);
+  const auto factors = factors_of(campaign, sim::case_schema());
+  const doe::Design design = design_of(campaign, factors);
+  const io::CsvTable results = io::CsvTable::read(root / "results.csv");
+  const auto& responses = campaign.strings("campaign.responses");
+  const std::size_t run_column = results.column("run"), kind_column = results.column("kind"),
+                    status_column = results.column("status");
+  std::vector<std::size_t> factor_columns;
+  for (const auto& f : factors) factor_columns.push_back(results.column(f.factor.name));
   std::vector<std::vector<std::string>> design_rows;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (kinds[i] == "design") design_rows.push_back(rows[i]);
+  std::size_t failed = 0;
+  for (std::size_t i = 0; i < results.n_rows(); ++i) {
+    failed += results.cell(i, status_column) == "ok" ? 0 : 1;
+    if (results.cell(i, kind_column) != "design") continue;
+    std::vector<std::string> row;
+    for (std::size_t c = 0; c < results.n_columns(); ++c) row.push_back(results.cell(i, c));
+    design_rows.push_back(std::move(row));
   }
-  const io::CsvTable design_table(header, design_rows, (root / "results.csv").string());
+  const std::size_t n_runs = results.n_rows();
+
+  // Analysis of each response on the design runs; the model predicts the nominal and check points.
+  const io::CsvTable design_table(results.header(), design_rows, results.source());
   std::string page = fmt::format("# DOE campaign: {}\n\nBase case `{}`, design `{}` ({} runs), model `{}`.\n\n",
-                                 std::filesystem::path(file).stem().string(), base, design.type, design.n_runs(),
-                                 campaign.string("campaign.model"));
-  page += fmt::format("Runs: {} ok, {} failed. Results: `results.csv`; each run in `runs/`.\n\n", batch.size() - failed,
-                      failed);
+                                 campaign.string("campaign.name"), campaign.string("campaign.base"), design.type,
+                                 design.n_runs(), campaign.string("campaign.model"));
+  page +=
+      fmt::format("Runs: {} ok, {} failed. Results: `results.csv`; each run in `runs/`.\n\n", n_runs - failed, failed);
   std::vector<std::vector<std::string>> check_rows;
-  nlohmann::json summary = {{"runs", batch.size()}, {"failed", failed}, {"responses", nlohmann::json::object()}};
+  nlohmann::json summary = {{"runs", n_runs}, {"failed", failed}, {"responses", nlohmann::json::object()}};
   for (const auto& name : responses) {
     doe::AnalysisOptions options;
     options.response = name;
@@ -193,7 +227,7 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
     try {
       analysis = doe::analyze(design_table, options);
     } catch (const core::InputError& e) {
-      log->warn("{}: cannot analyse {}: {}", file, name, e.what());
+      log->warn("{}: cannot analyse {}: {}", resolved, name, e.what());
       page += fmt::format("## {}\n\nNot analysed: {}\n\n", name, e.what());
       continue;
     }
@@ -217,21 +251,23 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
       }
     }
     nlohmann::json checks = nlohmann::json::array();
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      if (kinds[i] == "design") continue;
+    const std::size_t response_column = results.column(name);
+    for (std::size_t i = 0; i < n_runs; ++i) {
+      if (results.cell(i, kind_column) == "design") continue;
       Vector coded(static_cast<Eigen::Index>(factors.size()));
-      for (std::size_t k = 0; k < factors.size(); ++k)
-        coded[static_cast<Eigen::Index>(k)] = factors[k].factor.to_coded(points[i][k]);
+      for (std::size_t k = 0; k < factors.size(); ++k) {
+        coded[static_cast<Eigen::Index>(k)] =
+            factors[k].factor.to_coded(number_or_nan(results.cell(i, factor_columns[k])));
+      }
       const double predicted = doe::predict(analysis.fit, coded).value;
-      const double simulated = response_of(results[i], name);
+      const double simulated =
+          results.cell(i, status_column) == "ok" ? number_or_nan(results.cell(i, response_column)) : std::nan("");
       const double error =
           std::isfinite(simulated) && simulated != 0 ? 100.0 * (predicted - simulated) / simulated : std::nan("");
-      check_rows.push_back({batch[i].folder.filename().string(), name, core::format_number(simulated),
-                            core::format_number(predicted), std::isfinite(error) ? core::format_number(error) : ""});
-      checks.push_back({{"run", batch[i].folder.filename().string()},
-                        {"simulated", simulated},
-                        {"predicted", predicted},
-                        {"error_percent", error}});
+      const std::string& run = results.cell(i, run_column);
+      check_rows.push_back({run, name, core::format_number(simulated), core::format_number(predicted),
+                            std::isfinite(error) ? core::format_number(error) : ""});
+      checks.push_back({{"run", run}, {"simulated", simulated}, {"predicted", predicted}, {"error_percent", error}});
     }
     summary["responses"][name] = {{"r2", analysis.fit.r2}, {"adj_r2", analysis.fit.adj_r2}, {"checks", checks}};
   }
@@ -249,9 +285,9 @@ int run_campaign(const std::string& file, const std::vector<std::string>& overri
     }
   }
   io::write_json(root / "summary.json", summary);
-  io::write_atomic(root / "report.md", page);
-  log->info("campaign: {} runs, {} failed; report {}", batch.size(), failed, (root / "report.md").string());
-  return failed == 0 ? 0 : 1;
+  const auto path = root / "report.md";
+  io::write_atomic(path, page);
+  return path;
 }
 
 void add_doe_run_command(CLI::App* doe, Globals& globals, Action& action) {

@@ -1,5 +1,5 @@
 // bfsi flow CASE [--restart DIR]: a finite-volume flow run (steady or unsteady) from a case's [mesh] and
-// [fluid.fv] sections; the run loop lives in sim/flow_run.
+// [fluid.fv] sections; the run loop lives in sim/flow_run, the report (report.md, plots/) in report/.
 #include <memory>
 
 #include "cli/commands.hpp"
@@ -8,6 +8,7 @@
 #include "core/interrupt.hpp"
 #include "io/run_folder.hpp"
 #include "mesh/mesh_case.hpp"
+#include "report/run_report.hpp"
 #include "sim/flow_run.hpp"
 
 namespace bfsi::cli {
@@ -40,7 +41,9 @@ void add_flow_command(CLI::App& app, Globals& globals, Action& action) {
       sim::check_flow_case(config, mesh);
       const io::RunFolder folder(root, config, policy);
       core::install_interrupt_handlers();
-      return sim::run_flow(config, mesh, folder, options);
+      const int code = sim::run_flow(config, mesh, folder, options);
+      report::write_flow_report(folder.root());
+      return code;
     };
   });
 }

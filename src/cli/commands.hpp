@@ -54,5 +54,6 @@ void add_doe_command(CLI::App& app, Globals& globals, Action& action);
 void add_run_command(CLI::App& app, Globals& globals, Action& action);
 void add_study_command(CLI::App& app, Globals& globals, Action& action);
 void add_modes_command(CLI::App& app, Globals& globals, Action& action);
+void add_report_command(CLI::App& app, Globals& globals, Action& action);
 
 }  // namespace bfsi::cli

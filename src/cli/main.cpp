@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
     cli::add_run_command(app, globals, action);
     cli::add_study_command(app, globals, action);
     cli::add_modes_command(app, globals, action);
+    cli::add_report_command(app, globals, action);
 
     try {
       app.parse(argc, argv);

@@ -31,6 +31,15 @@ io::Schema study_schema() {
   return schema;
 }
 
+namespace {
+
+/// The folder of the study's run `index` at `value`.
+std::filesystem::path study_run_folder(const std::filesystem::path& root, std::size_t index, double value) {
+  return root / "runs" / fmt::format("{:02d}_{}", index, core::format_number(value));
+}
+
+}  // namespace
+
 int run_study(const std::string& file, const std::vector<std::string>& overrides, const std::string& out, int jobs) {
   auto log = core::logger("study");
   require_file_kind(file, "study", "bfsi study");
@@ -49,22 +58,19 @@ int run_study(const std::string& file, const std::vector<std::string>& overrides
   const std::filesystem::path root =
       out.empty() ? std::filesystem::path("out") / std::filesystem::path(file).stem() : std::filesystem::path(out);
   std::vector<BatchJob> batch;
-  std::vector<std::string> legend;
   for (std::size_t i = 0; i < values.size(); ++i) {
     std::vector<std::string> sets = study.strings("study.set");
     sets.push_back(fmt::format("{}={}", key, core::format_number(values[i])));
     case_schema.load_file(base, sets);
-    batch.push_back({base, sets, root / "runs" / fmt::format("{:02d}_{}", i, core::format_number(values[i]))});
-    legend.push_back(labels.empty() ? fmt::format("{} = {}", key, core::format_number(values[i])) : labels[i]);
+    batch.push_back({base, sets, study_run_folder(root, i, values[i])});
   }
-  io::write_atomic(root / "study.resolved.toml", study.to_toml());
+  io::write_atomic(root / "study.resolved.toml", resolved_for_folder(study, file, "study.name", "study.base", root));
   const auto results = run_batch(batch, jobs, "study");
 
   const auto& responses = study.strings("study.responses");
   std::vector<std::string> header = {key, "status"};
   header.insert(header.end(), responses.begin(), responses.end());
   std::vector<std::vector<std::string>> rows;
-  std::vector<std::filesystem::path> folders;
   for (std::size_t i = 0; i < batch.size(); ++i) {
     std::vector<std::string> row = {core::format_number(values[i]),
                                     results[i].ok ? "ok" : "failed: " + results[i].error};
@@ -73,20 +79,39 @@ int run_study(const std::string& file, const std::vector<std::string>& overrides
       row.push_back(r.contains(name) && r[name].is_number() ? core::format_number(r[name].get<double>()) : "");
     }
     rows.push_back(std::move(row));
-    folders.push_back(batch[i].folder);
   }
-  const io::CsvTable table(header, rows);
-  io::write_atomic(root / "results.csv", table.to_csv());
-  std::string page = fmt::format("# Study: {}\n\nBase case `{}`, key `{}`.\n\n",
-                                 std::filesystem::path(file).stem().string(), base, key);
-  page += "| " + fmt::format("{}", fmt::join(header, " | ")) + " |\n|" + std::string();
+  io::write_atomic(root / "results.csv", io::CsvTable(header, rows).to_csv());
+  const auto page = write_study_report(root);
+  std::size_t failed = 0;
+  for (const auto& r : results) failed += r.ok ? 0 : 1;
+  log->info("study: {} runs, {} failed; {}", results.size(), failed, page.string());
+  return failed == 0 ? 0 : 1;
+}
+
+std::filesystem::path write_study_report(const std::filesystem::path& root) {
+  const io::Case study = study_schema().load_file(root / "study.resolved.toml");
+  const io::CsvTable table = io::CsvTable::read(root / "results.csv");
+  const std::string& key = study.string("study.key");
+  const auto& values = study.reals("study.values");
+  const auto& labels = study.strings("study.labels");
+  std::vector<std::filesystem::path> folders;
+  std::vector<std::string> legend;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    folders.push_back(study_run_folder(root, i, values[i]));
+    legend.push_back(i < labels.size() ? labels[i] : fmt::format("{} = {}", key, core::format_number(values[i])));
+  }
+  const auto& header = table.header();
+  std::string page = fmt::format("# Study: {}\n\nBase case `{}`, key `{}`.\n\n", study.string("study.name"),
+                                 study.string("study.base"), key);
+  page += "| " + fmt::format("{}", fmt::join(header, " | ")) + " |\n|";
   for (std::size_t i = 0; i < header.size(); ++i) page += "---|";
   page += "\n";
-  for (const auto& row : rows) {
+  for (std::size_t r = 0; r < table.n_rows(); ++r) {
     // The page shows 4 significant digits; results.csv keeps every digit.
-    std::vector<std::string> shown = row;
-    for (std::size_t c = 2; c < shown.size(); ++c) {
-      if (!shown[c].empty()) shown[c] = core::format_significant(std::stod(shown[c]), 4);
+    std::vector<std::string> shown;
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      const std::string& cell = table.cell(r, c);
+      shown.push_back(c >= 2 && !cell.empty() ? core::format_significant(std::stod(cell), 4) : cell);
     }
     page += "| " + fmt::format("{}", fmt::join(shown, " | ")) + " |\n";
   }
@@ -95,11 +120,9 @@ int run_study(const std::string& file, const std::vector<std::string>& overrides
                           root / "plots" / (column + "_overlay"));
     page += fmt::format("\n![{0}](plots/{0}_overlay.png)\n", column);
   }
-  io::write_atomic(root / "report.md", page);
-  std::size_t failed = 0;
-  for (const auto& r : results) failed += r.ok ? 0 : 1;
-  log->info("study: {} runs, {} failed; {}", results.size(), failed, (root / "report.md").string());
-  return failed == 0 ? 0 : 1;
+  const auto path = root / "report.md";
+  io::write_atomic(path, page);
+  return path;
 }
 
 }  // namespace bfsi::cli

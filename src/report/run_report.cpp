@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "core/strings.hpp"
@@ -38,6 +40,19 @@ const std::vector<PlotSpec>& history_plots() {
       {"invariants", "Angular momentum of body + strips", "H (kg m^2/s)", {{"angular_momentum", ""}}},
   };
   return specs;
+}
+
+/// The rows of a Markdown table of the numbers in a JSON object, in its order.
+std::string number_rows(const nlohmann::json& object) {
+  std::string rows;
+  for (const auto& [key, value] : object.items()) {
+    if (value.is_number_integer()) {
+      rows += fmt::format("| {} | {} |\n", key, value.get<long long>());
+    } else if (value.is_number()) {
+      rows += fmt::format("| {} | {} |\n", key, core::format_significant(value.get<double>(), 4));
+    }
+  }
+  return rows;
 }
 
 }  // namespace
@@ -89,21 +104,65 @@ std::filesystem::path write_run_report(const std::filesystem::path& run_folder) 
     page += fmt::format("Case `{}`, scenario `{}`, status **{}**.\n\n", summary.value("case", "?"),
                         summary.value("scenario", "?"), summary.value("status", "?"));
     if (summary.contains("responses") && summary["responses"].is_object()) {
-      page += "| response | value |\n|---|---|\n";
-      for (const auto& [key, value] : summary["responses"].items()) {
-        if (value.is_number_integer()) {
-          page += fmt::format("| {} | {} |\n", key, value.get<long long>());
-        } else if (value.is_number()) {
-          page += fmt::format("| {} | {} |\n", key, core::format_significant(value.get<double>(), 4));
-        }
-      }
-      page += "\n";
+      page += "| response | value |\n|---|---|\n" + number_rows(summary["responses"]) + "\n";
     }
   }
   for (const auto& name : drawn) page += fmt::format("![{0}](plots/{0}.png)\n\n", name);
   page +=
       "Files: `case.resolved.toml` (re-run with `bfsi run case.resolved.toml`), `history.csv`, `summary.json`, "
       "`log.txt`.\n";
+  const auto path = run_folder / "report.md";
+  io::write_atomic(path, page);
+  return path;
+}
+
+std::filesystem::path write_flow_report(const std::filesystem::path& run_folder) {
+  const auto plots = run_folder / "plots";
+  std::vector<std::string> drawn;
+  const auto history_path = run_folder / "history.csv";
+  if (std::filesystem::exists(history_path)) {
+    const io::CsvTable history = io::CsvTable::read(history_path);
+    if (history.has_column("iteration") && history.has_column("time") && history.n_rows() > 1) {
+      // An unsteady run's rows are its physical steps: against the time; a steady run's against the iteration.
+      const auto time = history.numbers("time");
+      const bool unsteady = time.front() != time.back();
+      const auto x = unsteady ? time : history.numbers("iteration");
+      const std::string xlabel = unsteady ? "t (s)" : "iteration";
+      Figure residuals;
+      residuals.title("Residuals").xlabel(xlabel).ylabel("log10 residual");
+      for (const char* column : {"res_rho", "res_mx", "res_my", "res_mz", "res_e"}) {
+        if (!history.has_column(column)) continue;
+        auto values = history.numbers(column);
+        if (std::all_of(values.begin(), values.end(), [](double v) { return v == 0.0; })) continue;  // 2D: res_mz
+        for (double& v : values) v = std::log10(std::max(v, 1e-300));
+        residuals.add_line(column, x, values);
+      }
+      if (!residuals.series().empty()) {
+        residuals.save_png_svg(plots / "residuals");
+        drawn.emplace_back("residuals");
+      }
+      Figure coefficients;
+      coefficients.title("Force and moment coefficients").xlabel(xlabel).ylabel("coefficient");
+      for (const auto& [column, legend] : {std::pair{"cl", "C_L"}, std::pair{"cd", "C_D"}, std::pair{"cm", "C_m"}}) {
+        if (history.has_column(column)) coefficients.add_line(legend, x, history.numbers(column));
+      }
+      if (!coefficients.series().empty()) {
+        coefficients.save_png_svg(plots / "coefficients");
+        drawn.emplace_back("coefficients");
+      }
+    }
+  }
+  std::string page = fmt::format("# Flow report: {}\n\n", run_folder.filename().string());
+  const auto summary_path = run_folder / "summary.json";
+  if (std::filesystem::exists(summary_path)) {
+    const auto summary = io::read_json(summary_path);
+    page += fmt::format("Finite-volume flow run, status **{}**.\n\n", summary.value("status", "?"));
+    page += "| quantity | value |\n|---|---|\n" + number_rows(summary) + "\n";
+  }
+  for (const auto& name : drawn) page += fmt::format("![{0}](plots/{0}.png)\n\n", name);
+  page +=
+      "Files: `case.resolved.toml`, `history.csv`, `summary.json`, `log.txt`; the flow fields in `fields/flow.pvd` "
+      "(ParaView).\n";
   const auto path = run_folder / "report.md";
   io::write_atomic(path, page);
   return path;

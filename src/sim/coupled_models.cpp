@@ -30,7 +30,8 @@ CoupledModels::CoupledModels(const io::Case& config, bool with_strip)
       solid_side(flying),
       fluid_side(*fluid_model, strips.widths, strips.stations, solid_side.start()),
       scheme(coupling::settings_from_case(config), fluid_side, solid_side),
-      n_fields_(config.integer("simulation.flow_fields")) {}
+      n_fields_(config.integer("simulation.flow_fields")),
+      geometry_output_(geometry_output_from_case(config, "simulation.geometry_frames")) {}
 
 CoupledModels::Strips CoupledModels::make_strips(const io::Case& config, bool with_strip) {
   Strips s;
@@ -59,6 +60,8 @@ long CoupledModels::advance(double dt, long n_steps, const std::function<void(lo
 }
 
 void CoupledModels::write_fields(const io::RunFolder& folder, long step, long n_steps) {
+  if (!geometry_) geometry_ = std::make_unique<GeometrySeries>(geometry_output_, n_steps, folder.root() / "fields");
+  geometry_->record(flying, step);
   const auto* fv = dynamic_cast<const fluid::fv::FvFluidModel*>(fluid_model.get());
   if (fv == nullptr || n_fields_ <= 0 || (step < next_field_ && step != n_steps)) return;
   if (!fields_) fields_ = std::make_unique<FieldSeries>(folder.root() / "fields");

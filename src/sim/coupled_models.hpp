@@ -15,6 +15,7 @@
 #include "io/schema.hpp"
 #include "sim/field_series.hpp"
 #include "sim/fluid_participant.hpp"
+#include "sim/geometry_series.hpp"
 #include "structure/strip_model.hpp"
 
 namespace bfsi::sim {
@@ -54,9 +55,11 @@ struct CoupledModels {
   nlohmann::json write_remeshings(const io::RunFolder& folder) const;
   /// Re-meshings so far (0 for other fluids).
   std::size_t remesh_count() const;
-  /// The finite-volume fluid's flow fields at `step` of `n_steps` when due: simulation.flow_fields frames
-  /// evenly over the run, the first at step 0 (the initial flow) and the last at the last step, as
-  /// fields/flow_NNNNNN.vtu with fields/flow.pvd (ParaView); nothing for other fluids or 0 frames.
+  /// The frames due at `step` of `n_steps`, each series evenly over the run, the first at step 0 and the
+  /// last at the last step: the finite-volume fluid's flow fields (simulation.flow_fields frames,
+  /// fields/flow_NNNNNN.vtu with fields/flow.pvd; nothing for other fluids), and the body's outline and
+  /// its strips (simulation.geometry_frames frames, fields/body_*.vtu, fields/strip_*.vtu with their
+  /// .pvd: GeometrySeries), for ParaView.
   void write_fields(const io::RunFolder& folder, long step, long n_steps);
 
   Strips strips;  ///< widths and stations; the models move into `flying`
@@ -70,6 +73,8 @@ struct CoupledModels {
   long n_fields_ = 0;
   long next_field_ = 0;
   std::unique_ptr<FieldSeries> fields_;
+  GeometryOutput geometry_output_;
+  std::unique_ptr<GeometrySeries> geometry_;
 };
 
 }  // namespace bfsi::sim

@@ -9,6 +9,7 @@
 #include "core/log.hpp"
 #include "core/progress.hpp"
 #include "io/files.hpp"
+#include "sim/geometry_series.hpp"
 #include "sim/scenario.hpp"
 #include "structure/strip_case.hpp"
 
@@ -51,6 +52,9 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
   };
   const body::SystemInvariants start = flyer.invariants();
   write(0.0);
+  GeometrySeries geometry(geometry_output_from_case(config, "vacuum.geometry_frames"), n_steps,
+                          folder.root() / "fields");
+  geometry.record(flyer, 0);
   double drift_linear = 0.0, drift_angular = 0.0, drift_energy = 0.0, max_tip = 0.0, max_pitch = 0.0;
   long newton_total = 0;
   core::Progress progress("vacuum", static_cast<std::size_t>(n_steps));
@@ -73,6 +77,7 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
     max_pitch = std::max(max_pitch, std::abs(flyer.body().state().pitch));
     newton_total += flyer.last_iterations();
     if (n % output_every == 0 || n == n_steps) write(t);
+    geometry.record(flyer, n);
     progress.update(static_cast<std::size_t>(n));
     if (core::interrupt_requested()) {  // SIGINT / SIGTERM: the step is complete, stop here
       if (n % output_every != 0 && n != n_steps) write(t);
