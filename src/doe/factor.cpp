@@ -168,8 +168,9 @@ io::Schema factor_schema() {
   io::Schema element;
   element.add_string("name", "").required().doc("Name of the factor: the CSV column that holds it");
   element.add_string("unit", "").doc("Unit of the natural values, for tables and plots");
-  element.add_real("low", 0.0).doc("Natural value at coded -1");
-  element.add_real("high", 0.0).doc("Natural value at coded +1");
+  // NaN: not given (a resolved file, where every key is written, reads back the same).
+  element.add_real("low", std::nan("")).doc("Natural value at coded -1 (with levels: their smallest if not given)");
+  element.add_real("high", std::nan("")).doc("Natural value at coded +1 (with levels: their largest if not given)");
   element.add_reals("levels", {}).doc("Explicit natural levels (mixed-level and Taguchi designs)");
   element.add_string("coding", "linear").choices({"linear", "log"}).doc("Map between natural and coded values");
   return element;
@@ -188,10 +189,8 @@ Factor factor_from_table(const io::Case& table) {
   factor.unit = table.string("unit");
   factor.levels = table.reals("levels");
   factor.coding = parse_coding(table.string("coding"));
-  if (table.is_set("low") || table.is_set("high")) {
-    factor.low = table.real("low");
-    factor.high = table.real("high");
-  }
+  factor.low = table.real("low");
+  factor.high = table.real("high");
   const std::string where = table.describe("name", "");
   check_factor(factor, where.substr(0, where.size() > 2 ? where.size() - 2 : where.size()));
   return factor;

@@ -617,6 +617,9 @@ toml::table to_table(const Case& c) {
     }
     const auto it = c.values().find(key.path);
     if (it == c.values().end()) continue;
+    // A real that is not finite can only be its default ("not given", as a distribution's mean): a file
+    // cannot set it, so the resolved text leaves it out and reads back to the same value.
+    if (const double* real = std::get_if<double>(&it->second); real != nullptr && !std::isfinite(*real)) continue;
     std::visit(
         [&](const auto& v) {
           using T = std::decay_t<decltype(v)>;

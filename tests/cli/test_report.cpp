@@ -172,7 +172,7 @@ TEST(Report, CampaignFolderRendersTheSameAnalysisAndReportAgain) {
   // The resolved campaign names the base case from its folder, so that it runs again from there.
   const std::string resolved = slurp(out / "campaign.resolved.toml");
   EXPECT_NE(resolved.find("cases/capsule/with_strip.toml"), std::string::npos) << resolved;
-  EXPECT_NE(resolved.find("name = \"campaign\""), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("name = 'campaign'"), std::string::npos) << resolved;
 }
 
 TEST(Report, FlowRunFolderRendersTheSameReportAgain) {
@@ -288,7 +288,8 @@ TEST(GeometryFrames, VacuumRunWritesItsSeriesAndZeroFramesWriteNone) {
   EXPECT_EQ(pvd_entries(dir / "run" / "fields" / "body.pvd").size(), 5u);
 
   const auto off = run(dir, "run " + source("cases/capsule/body_alone.toml") +
-                                " --set simulation.end_time=0.05 --set simulation.geometry_frames=0 --out " +
+                                " --set simulation.end_time=0.05 --set simulation.analysis_start=0.01"
+                                " --set simulation.geometry_frames=0 --out " +
                                 (dir / "off").string());
   ASSERT_EQ(off.code, 0) << off.err;
   EXPECT_FALSE(fs::exists(dir / "off" / "fields"));

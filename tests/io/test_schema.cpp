@@ -1,6 +1,8 @@
 // Unit tests of case-file schemas: defaults, types, ranges, unknown keys, overrides, resolved output.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "io/schema.hpp"
 
@@ -118,6 +120,19 @@ TEST(Schema, ResolvedCaseReadsBackIdentically) {
       EXPECT_TRUE(again.is_set(key.path)) << key.path;
     }
   }
+}
+
+TEST(Schema, ResolvedCaseWithANotANumberDefaultReadsBack) {
+  // A default of NaN ("not given", as a factor distribution's mean) cannot be written in a file: the
+  // resolved text leaves it out, and reading it back gives the default again.
+  Schema schema = test_schema();
+  schema.add_real("strip.mean", std::nan("")).doc("Mean; NaN: the midpoint");
+  const Case c = schema.load_text("[strip]\nlength = 0.5\n", "case.toml");
+  const std::string text = c.to_toml();
+  EXPECT_EQ(text.find("nan"), std::string::npos) << text;
+  const Case again = schema.load_text(text, "resolved.toml");
+  EXPECT_TRUE(std::isnan(again.real("strip.mean")));
+  EXPECT_DOUBLE_EQ(again.real("strip.length"), 0.5);
 }
 
 TEST(Schema, ReferenceListsEveryKey) {
