@@ -44,7 +44,6 @@ FolderKind folder_kind(const fs::path& folder) {
   if (has("case.resolved.toml") || has("summary.json")) {
     require(folder, "case.resolved.toml", "run");
     require(folder, "summary.json", "run");
-    require(folder, "history.csv", "run");
     // `bfsi run` names its scenario in the summary; `bfsi flow` does not.
     return io::read_json(folder / "summary.json").contains("scenario") ? FolderKind::run : FolderKind::flow;
   }
