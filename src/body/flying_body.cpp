@@ -157,6 +157,71 @@ void FlyingBody::set_accepted_loads(const FlyingBodyLoads& loads) {
   start_accelerations();
 }
 
+namespace {
+
+void save_loads(io::CheckpointWriter& out, const FlyingBodyLoads& loads) {
+  save(out, loads.body);
+  out.integer(static_cast<std::int64_t>(loads.strips.size()));
+  for (const structure::StripLoads& strip : loads.strips) structure::save(out, strip);
+  out.boolean(loads.strip_loads_inertial);
+}
+
+void load_loads(io::CheckpointReader& in, FlyingBodyLoads& loads, std::size_t n_strips) {
+  load(in, loads.body);
+  if (const auto n = in.integer(); n != static_cast<std::int64_t>(n_strips)) {
+    in.fail(fmt::format("the checkpoint holds loads of {} strips, this case has {}", n, n_strips));
+  }
+  loads.strips.assign(n_strips, {});
+  for (structure::StripLoads& strip : loads.strips) structure::load(in, strip);
+  loads.strip_loads_inertial = in.boolean();
+}
+
+}  // namespace
+
+void FlyingBody::save(io::CheckpointWriter& out) const {
+  out.tag("flying body");
+  out.integer(static_cast<std::int64_t>(strips_.size()));
+  body_.save(out);
+  for (const auto& strip : strips_) strip->save(out);
+  save_loads(out, loads_n_);
+  save_loads(out, loads_trial_);
+  for (const Resultants* r : {&external_n_, &filtered_n_, &filtered_trial_}) {
+    out.vector2(r->force);
+    out.real(r->moment);
+  }
+  out.vector2(invariants_n_.linear_momentum);
+  for (double v :
+       {invariants_n_.angular_momentum, invariants_n_.kinetic_energy, invariants_n_.strain_energy,
+        invariants_n_.potential_energy, velocity_scale_, rate_scale_, velocity_floor_, rate_floor_, last_residual_}) {
+    out.real(v);
+  }
+  out.boolean(fresh_);
+  out.integer(last_iterations_);
+}
+
+void FlyingBody::load(io::CheckpointReader& in) {
+  in.read_tag("flying body");
+  if (const auto n = in.integer(); n != static_cast<std::int64_t>(strips_.size())) {
+    in.fail(fmt::format("the checkpoint's body carries {} strips, this case's {}", n, strips_.size()));
+  }
+  body_.load(in);
+  for (auto& strip : strips_) strip->load(in);
+  load_loads(in, loads_n_, strips_.size());
+  load_loads(in, loads_trial_, strips_.size());
+  for (Resultants* r : {&external_n_, &filtered_n_, &filtered_trial_}) {
+    r->force = in.vector2();
+    r->moment = in.real();
+  }
+  invariants_n_.linear_momentum = in.vector2();
+  for (double* v : {&invariants_n_.angular_momentum, &invariants_n_.kinetic_energy, &invariants_n_.strain_energy,
+                    &invariants_n_.potential_energy, &velocity_scale_, &rate_scale_, &velocity_floor_, &rate_floor_,
+                    &last_residual_}) {
+    *v = in.real();
+  }
+  fresh_ = in.boolean();
+  last_iterations_ = static_cast<int>(in.integer());
+}
+
 void FlyingBody::start_accelerations() {
   // Accelerations at t0 consistent with the strips' reactions: m_b a = F + m_b g + sum R_j,
   // I_b alpha = M + sum (M_j + c_j x R_j), each R_j from a strip solve over a vanishing step

@@ -104,6 +104,12 @@ class FlyingBody {
   /// The root reaction of strip j on the body (force inertial, moment about the root) of the last solve.
   structure::RootReaction root_reaction_inertial(std::size_t j) const;
 
+  /// The accepted state of body and strips (call after accept()) as checkpoint records, and back: after
+  /// load() the next steps are bitwise those the saved body would have taken. load() checks that the
+  /// checkpoint has this body's motion and strips (io::CheckpointReader::fail otherwise).
+  void save(io::CheckpointWriter& out) const;
+  void load(io::CheckpointReader& in);
+
  private:
   struct Kinematics;
   struct Resultants {

@@ -210,6 +210,61 @@ void RigidBody::accept() {
   loads_n_ = loads_trial_;
 }
 
+void save(io::CheckpointWriter& out, const BodyState& state) {
+  out.real(state.time);
+  out.vector3(state.position);
+  out.vector3(state.velocity);
+  out.vector3(state.acceleration);
+  out.real(state.attitude.w());
+  out.vector3(state.attitude.vec());
+  out.vector3(state.angular_velocity);
+  out.vector3(state.angular_acceleration);
+  out.real(state.pitch);
+}
+
+void load(io::CheckpointReader& in, BodyState& state) {
+  state.time = in.real();
+  state.position = in.vector3();
+  state.velocity = in.vector3();
+  state.acceleration = in.vector3();
+  const double w = in.real();
+  const Vector3 v = in.vector3();
+  state.attitude = Eigen::Quaterniond(w, v.x(), v.y(), v.z());
+  state.angular_velocity = in.vector3();
+  state.angular_acceleration = in.vector3();
+  state.pitch = in.real();
+}
+
+void save(io::CheckpointWriter& out, const BodyLoads& loads) {
+  out.vector3(loads.force);
+  out.vector3(loads.moment);
+}
+
+void load(io::CheckpointReader& in, BodyLoads& loads) {
+  loads.force = in.vector3();
+  loads.moment = in.vector3();
+}
+
+void RigidBody::save(io::CheckpointWriter& out) const {
+  out.tag("rigid body");
+  out.text(to_string(motion_));
+  body::save(out, accepted_);
+  body::save(out, trial_);
+  body::save(out, loads_n_);
+  body::save(out, loads_trial_);
+}
+
+void RigidBody::load(io::CheckpointReader& in) {
+  in.read_tag("rigid body");
+  if (const std::string motion = in.text(); motion != to_string(motion_)) {
+    in.fail(fmt::format("the checkpoint's body moves as '{}', this case's as '{}'", motion, to_string(motion_)));
+  }
+  body::load(in, accepted_);
+  body::load(in, trial_);
+  body::load(in, loads_n_);
+  body::load(in, loads_trial_);
+}
+
 Vector3 RigidBody::linear_momentum() const {
   return properties_.mass * trial_.velocity;
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/types.hpp"
+#include "io/checkpoint.hpp"
 
 namespace bfsi::body {
 
@@ -94,6 +95,10 @@ class RigidBody {
   double kinetic_energy() const;
   double potential_energy() const;
 
+  /// The accepted and trial states and loads as checkpoint records, and back (a restart).
+  void save(io::CheckpointWriter& out) const;
+  void load(io::CheckpointReader& in);
+
  private:
   BodyMotion motion_;
   MassProperties properties_;
@@ -104,6 +109,12 @@ class RigidBody {
   BodyLoads loads_n_;
   BodyLoads loads_trial_;
 };
+
+/// A body state and loads as checkpoint records, and back.
+void save(io::CheckpointWriter& out, const BodyState& state);
+void load(io::CheckpointReader& in, BodyState& state);
+void save(io::CheckpointWriter& out, const BodyLoads& loads);
+void load(io::CheckpointReader& in, BodyLoads& loads);
 
 /// Quaternion of a rotation about z by `angle` (planar attitude).
 Eigen::Quaterniond planar_attitude(double angle);

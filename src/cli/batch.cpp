@@ -17,6 +17,8 @@
 #include "core/log.hpp"
 #include "core/progress.hpp"
 #include "io/files.hpp"
+#include "sim/case_schema.hpp"
+#include "sim/run_checkpoint.hpp"
 
 extern char** environ;
 
@@ -49,13 +51,18 @@ std::string last_error_line(const std::filesystem::path& file) {
   return last;
 }
 
-pid_t spawn(const std::filesystem::path& exe, const BatchJob& job) {
+pid_t spawn(const std::filesystem::path& exe, const BatchJob& job, bool resume) {
   // The folder belongs to the batch and holds no finished run of this job (those are skipped): an
-  // interrupted or failed earlier attempt is cleared so that its results cannot mix with the new run's.
+  // unfinished run with a checkpoint of this job continues from it (bfsi run --restart); any other
+  // earlier attempt is cleared so that its results cannot mix with the new run's.
   std::error_code ec;
-  std::filesystem::remove_all(job.folder, ec);
+  if (!resume) std::filesystem::remove_all(job.folder, ec);
   std::filesystem::create_directories(job.folder, ec);
-  std::vector<std::string> args = {exe.string(), "--quiet", "run", job.case_file, "--out", job.folder.string()};
+  std::vector<std::string> args = {exe.string(), "--quiet", "run", job.case_file};
+  for (const char* option : {resume ? "--restart" : "--out"}) {
+    args.emplace_back(option);
+    args.push_back(job.folder.string());
+  }
   for (const auto& o : job.overrides) {
     args.emplace_back("--set");
     args.push_back(o);
@@ -77,6 +84,19 @@ pid_t spawn(const std::filesystem::path& exe, const BatchJob& job) {
 }
 
 }  // namespace
+
+bool continues_from_checkpoint(const BatchJob& job) {
+  std::error_code ec;
+  if (!std::filesystem::exists(job.folder / sim::kRunCheckpoint, ec)) return false;
+  try {
+    const io::Case config = sim::case_schema().load_file(job.case_file, job.overrides);
+    const std::string refusal = sim::restart_refusal(config, job.folder);
+    if (!refusal.empty()) core::logger("batch")->info("{}: starts again: {}", job.folder.string(), refusal);
+    return refusal.empty();
+  } catch (const std::exception&) {
+    return false;  // the run itself reports a bad case
+  }
+}
 
 bool finished_before(const BatchJob& job) {
   const auto summary = read_summary(job.folder);
@@ -110,7 +130,9 @@ std::vector<BatchResult> run_batch(const std::vector<BatchJob>& batch, int jobs,
   while (next < pending.size() || !running.empty()) {
     while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const std::size_t index = pending[next++];
-      running[spawn(exe, batch[index])] = index;
+      const bool resume = continues_from_checkpoint(batch[index]);
+      if (resume) log->info("{}: continues from its checkpoint", batch[index].folder.string());
+      running[spawn(exe, batch[index], resume)] = index;
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);

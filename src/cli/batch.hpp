@@ -1,6 +1,7 @@
 // Runs many cases in parallel, each as its own `bfsi run` process in its own run folder: one
 // failing or crashing run cannot take the others down, each keeps its log, and a batch that is
-// interrupted resumes by skipping the runs whose folder already holds a finished summary.
+// interrupted resumes by skipping the runs whose folder already holds a finished summary and by
+// continuing unfinished runs from their checkpoints.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -30,5 +31,9 @@ std::vector<BatchResult> run_batch(const std::vector<BatchJob>& batch, int jobs,
 
 /// True if `folder` holds a summary of a finished run of exactly this job (same case file and overrides).
 bool finished_before(const BatchJob& job);
+
+/// True if `folder` holds a checkpoint from which this job's run can continue (bfsi run --restart):
+/// an unfinished run (interrupted, killed) of the same case and overrides.
+bool continues_from_checkpoint(const BatchJob& job);
 
 }  // namespace bfsi::cli

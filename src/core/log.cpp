@@ -38,11 +38,11 @@ void set_verbosity(Verbosity verbosity) {
   state().terminal->set_level(level);
 }
 
-void add_log_file(const std::filesystem::path& path) {
+void add_log_file(const std::filesystem::path& path, bool append) {
   auto& s = state();
   std::lock_guard lock(s.mutex);
   if (s.file) s.sinks->remove_sink(s.file);
-  s.file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(path.string(), true);
+  s.file = std::make_shared<spdlog::sinks::basic_file_sink_mt>(path.string(), !append);
   s.file->set_pattern("%Y-%m-%d %H:%M:%S.%e %-7l [%n] %v");
   s.file->set_level(spdlog::level::debug);
   s.sinks->add_sink(s.file);

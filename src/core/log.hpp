@@ -14,8 +14,9 @@ enum class Verbosity { quiet, normal, verbose };
 /// Sets the level of terminal output for every logger (quiet: warnings and errors only).
 void set_verbosity(Verbosity verbosity);
 
-/// Also writes every message of every logger, at debug level and above, to `path` (a run's log.txt).
-void add_log_file(const std::filesystem::path& path);
+/// Also writes every message of every logger, at debug level and above, to `path` (a run's log.txt),
+/// after its earlier lines with `append` (a continued run).
+void add_log_file(const std::filesystem::path& path, bool append = false);
 
 /// Stops writing to the log file added last.
 void close_log_file();

@@ -43,6 +43,65 @@ Vector AitkenRelaxation::next(const Vector& input, const Vector& output, int ite
   return input + omega_ * residual;
 }
 
+void AitkenRelaxation::save(io::CheckpointWriter& out) const {
+  out.tag("aitken");
+  out.real(omega_);
+  out.vector(previous_residual_);
+}
+
+void AitkenRelaxation::load(io::CheckpointReader& in) {
+  in.read_tag("aitken");
+  omega_ = in.real();
+  previous_residual_ = in.vector();
+}
+
+namespace {
+
+void save_columns(io::CheckpointWriter& out, const std::vector<Vector>& columns) {
+  out.integer(static_cast<std::int64_t>(columns.size()));
+  for (const Vector& c : columns) out.vector(c);
+}
+
+std::vector<Vector> load_columns(io::CheckpointReader& in) {
+  const std::int64_t n = in.integer();
+  if (n < 0 || n > 1000000) in.fail("the checkpoint is corrupt (IQN-ILS columns)");
+  std::vector<Vector> columns(static_cast<std::size_t>(n));
+  for (Vector& c : columns) c = in.vector();
+  return columns;
+}
+
+}  // namespace
+
+void IqnIls::save(io::CheckpointWriter& out) const {
+  out.tag("iqn-ils");
+  out.integer(static_cast<std::int64_t>(past_.size()));
+  save_columns(out, current_.residual_differences);
+  save_columns(out, current_.output_differences);
+  for (const Columns& step : past_) {
+    save_columns(out, step.residual_differences);
+    save_columns(out, step.output_differences);
+  }
+  out.vector(previous_residual_);
+  out.vector(previous_output_);
+  out.integer(n_filtered_);
+}
+
+void IqnIls::load(io::CheckpointReader& in) {
+  in.read_tag("iqn-ils");
+  const std::int64_t n_past = in.integer();
+  if (n_past < 0 || n_past > 1000000) in.fail("the checkpoint is corrupt (IQN-ILS steps)");
+  current_.residual_differences = load_columns(in);
+  current_.output_differences = load_columns(in);
+  past_.assign(static_cast<std::size_t>(n_past), Columns{});
+  for (Columns& step : past_) {
+    step.residual_differences = load_columns(in);
+    step.output_differences = load_columns(in);
+  }
+  previous_residual_ = in.vector();
+  previous_output_ = in.vector();
+  n_filtered_ = in.integer();
+}
+
 int IqnIls::n_columns() const {
   std::size_t n = current_.residual_differences.size();
   for (const auto& step : past_) n += step.residual_differences.size();

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/types.hpp"
+#include "io/checkpoint.hpp"
 
 namespace bfsi::coupling {
 
@@ -36,6 +37,10 @@ class Acceleration {
   virtual void end_step() {}
   /// Columns currently held (iqn-ils), for statistics.
   virtual int n_columns() const { return 0; }
+  /// The state carried from step to step (Aitken's last factor, IQN-ILS's reused columns) as checkpoint
+  /// records, and back; nothing for a strategy without one.
+  virtual void save(io::CheckpointWriter& /*out*/) const {}
+  virtual void load(io::CheckpointReader& /*in*/) {}
 };
 
 /// x_{k+1} = x_k + omega (G(x_k) - x_k).
@@ -58,6 +63,8 @@ class AitkenRelaxation : public Acceleration {
   std::string name() const override { return "aitken"; }
   Vector next(const Vector& input, const Vector& output, int iteration) override;
   double factor() const { return omega_; }
+  void save(io::CheckpointWriter& out) const override;
+  void load(io::CheckpointReader& in) override;
 
  private:
   double initial_;
@@ -80,6 +87,9 @@ class IqnIls : public Acceleration {
   int n_columns() const override;
   /// Columns dropped by the filter so far.
   long n_filtered() const { return n_filtered_; }
+  /// The reused columns V, W of the past steps (and those of the current one), newest first.
+  void save(io::CheckpointWriter& out) const override;
+  void load(io::CheckpointReader& in) override;
 
  private:
   struct Columns {

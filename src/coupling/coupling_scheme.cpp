@@ -75,7 +75,8 @@ CouplingScheme::CouplingScheme(CouplingSettings settings, Participant& first, Pa
       first_(first),
       second_(second),
       acceleration_(make_acceleration(settings_.acceleration)),
-      predictor_(settings_.predictor) {
+      predictor_(settings_.predictor),
+      configured_convergence_(settings_.convergence) {
   BFSI_REQUIRE(settings_.min_iterations >= 1 && settings_.max_iterations >= settings_.min_iterations,
                core::InputError(fmt::format("coupling: need 1 <= min_iterations ({}) <= max_iterations ({})",
                                             settings_.min_iterations, settings_.max_iterations)));
@@ -118,6 +119,15 @@ void CouplingScheme::initialize(double t0) {
     second_data_ = std::move(updated);
   }
   accepted_ = merge(first_data_, second_data_);
+  configure();
+  time_ = t0;
+  predictor_.push(t0, accepted_);
+  initialized_ = true;
+  open_statistics();
+}
+
+void CouplingScheme::configure() {
+  settings_.convergence = configured_convergence_;
   const bool parallel =
       settings_.scheme == SchemeKind::implicit_parallel || settings_.scheme == SchemeKind::explicit_parallel;
   accelerated_ = settings_.accelerated;
@@ -151,15 +161,74 @@ void CouplingScheme::initialize(double t0) {
                                          core::did_you_mean(guess)));
     }
   }
-  time_ = t0;
-  predictor_.push(t0, accepted_);
-  initialized_ = true;
 }
 
-void CouplingScheme::write_statistics(const std::filesystem::path& path) {
+void CouplingScheme::save(io::CheckpointWriter& out) const {
+  BFSI_REQUIRE(initialized_, core::LogicError("CouplingScheme::save before initialize()"));
+  out.tag("coupling scheme");
+  out.text(to_string(settings_.scheme));
+  out.text(to_string(settings_.acceleration.kind));
+  coupling::save(out, first_data_);
+  coupling::save(out, second_data_);
+  out.real(time_);
+  out.integer(n_steps_);
+  out.integer(total_iterations_);
+  out.integer(most_iterations_);
+  out.integer(not_converged_);
+  predictor_.save(out);
+  acceleration_->save(out);
+  out.tag("participant 1");
+  first_.save(out);
+  out.tag("participant 2");
+  second_.save(out);
+}
+
+void CouplingScheme::load(io::CheckpointReader& in) {
+  BFSI_REQUIRE(!initialized_, core::LogicError("CouplingScheme::load after initialize()"));
+  in.read_tag("coupling scheme");
+  const std::string scheme = in.text(), acceleration = in.text();
+  if (scheme != to_string(settings_.scheme) || acceleration != to_string(settings_.acceleration.kind)) {
+    in.fail(fmt::format("the checkpoint's coupling is {} with {}, this case's {} with {}", scheme, acceleration,
+                        to_string(settings_.scheme), to_string(settings_.acceleration.kind)));
+  }
+  DataMap first = load_data(in), second = load_data(in);
+  for (const auto& [name, value] : first) {
+    if (second.count(name) > 0) in.fail(fmt::format("the checkpoint is corrupt (datum '{}' written twice)", name));
+  }
+  first_data_ = std::move(first);
+  second_data_ = std::move(second);
+  accepted_ = merge(first_data_, second_data_);
+  configure();
+  time_ = in.real();
+  n_steps_ = in.integer();
+  total_iterations_ = in.integer();
+  most_iterations_ = static_cast<int>(in.integer());
+  not_converged_ = in.integer();
+  predictor_.load(in);
+  acceleration_->load(in);
+  in.read_tag("participant 1");
+  first_.load(in);
+  in.read_tag("participant 2");
+  second_.load(in);
+  initialized_ = true;
+  open_statistics();
+}
+
+std::vector<std::string> CouplingScheme::statistics_columns() const {
   std::vector<std::string> columns{"step", "time", "iterations", "converged", "columns"};
   for (const auto& measure : settings_.convergence) columns.push_back("residual_" + measure.data);
-  statistics_ = std::make_unique<io::CsvWriter>(path, columns);
+  return columns;
+}
+
+void CouplingScheme::write_statistics(const std::filesystem::path& path, bool append) {
+  statistics_path_ = path;
+  statistics_append_ = append;
+  if (initialized_) open_statistics();
+}
+
+void CouplingScheme::open_statistics() {
+  if (statistics_path_.empty()) return;
+  statistics_ = std::make_unique<io::CsvWriter>(statistics_path_, statistics_columns(), statistics_append_);
 }
 
 StepReport CouplingScheme::advance(double dt) {

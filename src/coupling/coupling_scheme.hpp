@@ -78,13 +78,21 @@ class CouplingScheme {
 
   /// Starts both participants at t0 (once).
   void initialize(double t0 = 0.0);
+  /// The scheme's state after a step (the accepted data, the predictor's history, the acceleration's
+  /// reused columns, time, step count, totals) and both participants' as checkpoint records.
+  void save(io::CheckpointWriter& out) const;
+  /// Instead of initialize(): continues from a checkpoint of save(); the next advance() is bitwise the
+  /// one the saved scheme would have made. Statistics go on in write_statistics' file.
+  void load(io::CheckpointReader& in);
   /// One coupled time step: iterates (implicit) or not (explicit), then accepts both participants.
   /// Throws core::RuntimeError on divergence (non-finite data), or on non-convergence with
   /// on_nonconvergence = stop.
   StepReport advance(double dt);
 
-  /// Streams one row per step to a CSV (step, time, iterations, converged, columns, residual_<data>...).
-  void write_statistics(const std::filesystem::path& path);
+  /// Streams one row per step to a CSV (step, time, iterations, converged, columns, residual_<data>...),
+  /// with `append` after the rows of an earlier run (a restart). Before initialize() or load() the file
+  /// is opened by them (its columns name the convergence measures, which they settle).
+  void write_statistics(const std::filesystem::path& path, bool append = false);
   /// Totals for summary.json: steps, iterations (total, mean, max), steps that did not converge.
   nlohmann::json totals() const;
 
@@ -96,6 +104,9 @@ class CouplingScheme {
 
  private:
   void check_data(const DataMap& values, const DataMap& reference, const std::string& who) const;
+  /// The accelerated data and convergence measures of the start data (initialize and load).
+  void configure();
+  std::vector<std::string> statistics_columns() const;
   DataMap merge(const DataMap& a, const DataMap& b) const;
 
   CouplingSettings settings_;
@@ -108,12 +119,16 @@ class CouplingScheme {
   DataMap accepted_;
   std::vector<std::string> accelerated_;
   bool initialized_ = false;
+  std::vector<ConvergenceMeasure> configured_convergence_;  // as given; configure() fills settings_'s
   double time_ = 0.0;
   long n_steps_ = 0;
   long total_iterations_ = 0;
   int most_iterations_ = 0;
   long not_converged_ = 0;
   std::unique_ptr<io::CsvWriter> statistics_;
+  std::filesystem::path statistics_path_;
+  bool statistics_append_ = false;
+  void open_statistics();
 };
 
 }  // namespace bfsi::coupling

@@ -23,6 +23,8 @@ class FlyingBodyParticipant : public Participant {
   DataMap receive_initial(const DataMap& inputs) override;
   DataMap solve(double dt, const DataMap& inputs) override;
   void accept() override { body_.accept(); }
+  void save(io::CheckpointWriter& out) const override { body_.save(out); }
+  void load(io::CheckpointReader& in) override { body_.load(in); }
 
   /// The names of strip j's data.
   static std::string load_name(std::size_t j) { return "strip" + std::to_string(j) + "_load"; }

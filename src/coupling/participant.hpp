@@ -5,7 +5,9 @@
 #include <map>
 #include <string>
 
+#include "core/error.hpp"
 #include "core/types.hpp"
+#include "io/checkpoint.hpp"
 
 namespace bfsi::coupling {
 
@@ -31,7 +33,19 @@ class Participant {
   virtual DataMap solve(double dt, const DataMap& inputs) = 0;
   /// Makes the last solve() the accepted state.
   virtual void accept() = 0;
+  /// The accepted state (after accept()) as checkpoint records, and back in place of start() and
+  /// receive_initial(): a restart. A participant without this support says so.
+  virtual void save(io::CheckpointWriter& /*out*/) const {
+    throw core::LogicError("coupling participant '" + name() + "' cannot write a checkpoint (restart)");
+  }
+  virtual void load(io::CheckpointReader& /*in*/) {
+    throw core::LogicError("coupling participant '" + name() + "' cannot read a checkpoint (restart)");
+  }
 };
+
+/// Interface data as checkpoint records (names and vectors), and back.
+void save(io::CheckpointWriter& out, const DataMap& data);
+DataMap load_data(io::CheckpointReader& in);
 
 /// Euclidean norm of one datum.
 inline double norm(const Vector& value) {

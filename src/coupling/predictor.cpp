@@ -32,6 +32,45 @@ void Predictor::push(double time, const DataMap& values) {
   while (history_.size() > keep) history_.pop_back();
 }
 
+void save(io::CheckpointWriter& out, const DataMap& data) {
+  out.integer(static_cast<std::int64_t>(data.size()));
+  for (const auto& [name, value] : data) {
+    out.text(name);
+    out.vector(value);
+  }
+}
+
+DataMap load_data(io::CheckpointReader& in) {
+  const std::int64_t n = in.integer();
+  if (n < 0 || n > 100000) in.fail("the checkpoint is corrupt (coupling data)");
+  DataMap data;
+  for (std::int64_t i = 0; i < n; ++i) {
+    std::string name = in.text();
+    data.emplace(std::move(name), in.vector());
+  }
+  return data;
+}
+
+void Predictor::save(io::CheckpointWriter& out) const {
+  out.tag("predictor");
+  out.integer(static_cast<std::int64_t>(history_.size()));
+  for (const auto& [time, values] : history_) {
+    out.real(time);
+    coupling::save(out, values);
+  }
+}
+
+void Predictor::load(io::CheckpointReader& in) {
+  in.read_tag("predictor");
+  const std::int64_t n = in.integer();
+  if (n < 0 || n > 3) in.fail("the checkpoint is corrupt (predictor history)");
+  history_.clear();
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double time = in.real();
+    history_.emplace_back(time, load_data(in));
+  }
+}
+
 DataMap Predictor::predict(double time) const {
   BFSI_REQUIRE(!history_.empty(), core::LogicError("Predictor::predict before any push"));
   const std::size_t n = history_.size();

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "coupling/participant.hpp"
+#include "io/checkpoint.hpp"
 
 namespace bfsi::coupling {
 
@@ -25,6 +26,9 @@ class Predictor {
   /// The data extrapolated to `time`.
   DataMap predict(double time) const;
   PredictorKind kind() const { return kind_; }
+  /// The stored (times, values) as checkpoint records, and back.
+  void save(io::CheckpointWriter& out) const;
+  void load(io::CheckpointReader& in);
 
  private:
   PredictorKind kind_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "io/checkpoint.hpp"
 
 namespace bfsi::fluid {
 
@@ -51,7 +52,32 @@ class FluidModel {
   /// Flight speed (m/s) and dynamic pressure (Pa) of the free stream.
   virtual double flight_speed() const = 0;
   virtual double dynamic_pressure() const = 0;
+  /// The accepted state (after accept()) as checkpoint records, and back in place of the initial
+  /// solve: a restart. `initial_body` and `initial_strips` are what the initial solve (dt = 0) was
+  /// given, for a model that places itself there first. Nothing for a model without a state of its
+  /// own (quasi-steady: the loads are a function of the motion).
+  virtual void save(io::CheckpointWriter& /*out*/) const {}
+  virtual void load(io::CheckpointReader& /*in*/, const BodyState& /*initial_body*/,
+                    const std::vector<StripState>& /*initial_strips*/) {}
 };
+
+/// Loads as checkpoint records, and back.
+inline void save(io::CheckpointWriter& out, const FluidLoads& loads) {
+  out.vector2(loads.body_force);
+  out.real(loads.body_moment);
+  out.integer(static_cast<std::int64_t>(loads.strips.size()));
+  for (const auto& strip : loads.strips) out.vectors2(strip);
+  for (double v : {loads.incidence, loads.c_axial, loads.c_normal, loads.c_moment}) out.real(v);
+}
+inline void load(io::CheckpointReader& in, FluidLoads& loads) {
+  loads.body_force = in.vector2();
+  loads.body_moment = in.real();
+  const std::int64_t n = in.integer();
+  if (n < 0 || n > 100000) in.fail("the checkpoint is corrupt (strip loads)");
+  loads.strips.assign(static_cast<std::size_t>(n), {});
+  for (auto& strip : loads.strips) strip = in.vectors2();
+  for (double* v : {&loads.incidence, &loads.c_axial, &loads.c_normal, &loads.c_moment}) *v = in.real();
+}
 
 /// Velocity of still air relative to the body's flight, inertial frame: (-V, 0).
 inline Vector2 free_stream(double speed) {

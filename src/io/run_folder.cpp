@@ -45,7 +45,7 @@ void check_run_folder(const std::filesystem::path& root, ExistingRun policy) {
 }
 
 RunFolder::RunFolder(std::filesystem::path root, const Case& resolved_case, ExistingRun policy)
-    : root_(std::move(root)) {
+    : root_(std::move(root)), resumed_(policy == ExistingRun::resume) {
   check_run_folder(root_, policy);
   std::error_code ec;
   // Only a folder that holds a bfsi run is removed: --force never deletes a folder of other files.
@@ -57,7 +57,7 @@ RunFolder::RunFolder(std::filesystem::path root, const Case& resolved_case, Exis
   std::filesystem::create_directories(root_ / "plots", ec);
   if (ec) throw core::RuntimeError(fmt::format("{}: cannot create the run folder: {}", root_.string(), ec.message()));
   write_atomic(root_ / "case.resolved.toml", resolved_case.to_toml());
-  core::add_log_file(root_ / "log.txt");
+  core::add_log_file(root_ / "log.txt", resumed_);
 }
 
 RunFolder::~RunFolder() {

@@ -43,9 +43,13 @@ class RunFolder {
   const std::filesystem::path& root() const { return root_; }
   std::filesystem::path file(const std::string& name) const { return root_ / name; }
   std::filesystem::path plots() const { return root_ / "plots"; }
+  /// True if the folder was opened to continue the run in it (ExistingRun::resume): its log.txt is
+  /// appended to, and a `bfsi run` restarts from its checkpoint.
+  bool resumed() const { return resumed_; }
 
  private:
   std::filesystem::path root_;
+  bool resumed_ = false;
 };
 
 /// out/<case file stem>, or `out_override` when given (the CLI's --out).

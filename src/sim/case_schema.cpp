@@ -12,6 +12,7 @@
 #include "fluid/fv/fv_fluid_model.hpp"
 #include "fluid/fv/settings.hpp"
 #include "mesh/mesh_case.hpp"
+#include "sim/run_checkpoint.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_capsule.hpp"
 #include "structure/strip_case.hpp"
@@ -37,6 +38,7 @@ io::Schema case_schema() {
   mesh::declare_schema(schema);
   coupling::declare_schema(schema);
   declare_capsule_schema(schema);
+  declare_checkpoint_schema(schema);
   // A step count that overflows or runs for days is a unit slip: an error before any run starts.
   declare_step_count_check(schema, "simulation.end_time", "simulation.time_step");
   declare_step_count_check(schema, "vacuum.end_time", "vacuum.time_step");

@@ -43,19 +43,58 @@ CoupledModels::Strips CoupledModels::make_strips(const io::Case& config, bool wi
 }
 
 long CoupledModels::advance(double dt, long n_steps, const std::function<void(long, int)>& record,
-                            const std::function<std::string(int)>& status, const std::string& name) {
+                            const std::function<std::string(int)>& status, const std::string& name, long first_step,
+                            const AfterStep& after_step) {
   core::Progress progress(name, static_cast<std::size_t>(n_steps));
-  record(0, 0);
-  long steps_done = 0;
-  for (long step = 1; step <= n_steps; ++step) {
+  if (first_step == 0) record(0, 0);
+  long steps_done = first_step;
+  for (long step = first_step + 1; step <= n_steps; ++step) {
     const coupling::StepReport report = scheme.advance(dt);
     record(step, report.iterations);
     steps_done = step;
+    const bool stop = core::interrupt_requested();  // SIGINT / SIGTERM: the step is complete, stop here
+    if (after_step) after_step(step, stop || step == n_steps);
     progress.update(static_cast<std::size_t>(step), status(report.iterations));
-    if (core::interrupt_requested()) break;  // SIGINT / SIGTERM: the step is complete, stop here
+    if (stop) break;
   }
   progress.finish();
   return steps_done;
+}
+
+long CoupledModels::advance(double dt, long n_steps, const std::function<void(long, int)>& record,
+                            const std::function<std::string(int)>& status, const std::string& name,
+                            RunCheckpoints& checkpoints, RunState& state) {
+  checkpoints.set_refusal([this]() -> std::string {
+    if (remesh_count() == 0) return "";
+    return fmt::format(
+        "the finite-volume mesh was made again ({} re-meshings); a re-meshed run cannot be continued "
+        "(its new mesh is not in the checkpoint): run it again from the start",
+        remesh_count());
+  });
+  const long first_step = checkpoints.restarting() ? checkpoints.restore(n_steps,
+                                                                         [&](io::CheckpointReader& in) {
+                                                                           load(in);
+                                                                           state.load(in);
+                                                                         })
+                                                   : 0;
+  const RunCheckpoints::Save save = [&](io::CheckpointWriter& out) {
+    this->save(out);
+    state.save(out);
+  };
+  return advance(dt, n_steps, record, status, name, first_step,
+                 [&](long step, bool last) { checkpoints.after_step(step, scheme.time(), last, save); });
+}
+
+void CoupledModels::save(io::CheckpointWriter& out) const {
+  out.tag("coupled models");
+  scheme.save(out);
+  out.integer(next_field_);
+}
+
+void CoupledModels::load(io::CheckpointReader& in) {
+  in.read_tag("coupled models");
+  scheme.load(in);
+  next_field_ = static_cast<long>(in.integer());
 }
 
 void CoupledModels::write_fields(const io::RunFolder& folder, long step, long n_steps) {

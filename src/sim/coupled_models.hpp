@@ -15,6 +15,7 @@
 #include "io/schema.hpp"
 #include "sim/field_series.hpp"
 #include "sim/fluid_participant.hpp"
+#include "sim/run_checkpoint.hpp"
 #include "structure/strip_model.hpp"
 
 namespace bfsi::sim {
@@ -42,11 +43,29 @@ struct CoupledModels {
   };
   static Strips make_strips(const io::Case& config, bool with_strip);
 
+  /// Called after each step's record(): the step, and whether the loop stops after it (the last
+  /// step or an interruption). The scenario's checkpoints.
+  using AfterStep = std::function<void(long step, bool last)>;
+
   /// The time loop: record(0, 0), then n_steps coupled steps of dt, each followed by
-  /// record(step, coupling iterations) and a progress line `name` with status(coupling iterations);
-  /// stops after a whole step on SIGINT / SIGTERM. Returns the steps done.
+  /// record(step, coupling iterations), after_step and a progress line `name` with status(coupling
+  /// iterations); stops after a whole step on SIGINT / SIGTERM. From `first_step` > 0 (a restart) it
+  /// goes on after that step, without record(0, 0). Returns the steps done (in all).
   long advance(double dt, long n_steps, const std::function<void(long, int)>& record,
-               const std::function<std::string(int)>& status, const std::string& name);
+               const std::function<std::string(int)>& status, const std::string& name, long first_step = 0,
+               const AfterStep& after_step = {});
+
+  /// The same with checkpoints: on a restart (checkpoints.restarting(); the scheme not initialised) the
+  /// models and the scenario's running responses `state` are read from the checkpoint and the loop goes
+  /// on after its step; checkpoints are written when due, at the last step and at an interruption.
+  long advance(double dt, long n_steps, const std::function<void(long, int)>& record,
+               const std::function<std::string(int)>& status, const std::string& name, RunCheckpoints& checkpoints,
+               RunState& state);
+
+  /// The state of every model and of the coupling (after a step) as checkpoint records, and back in
+  /// place of scheme.initialize(): a restart.
+  void save(io::CheckpointWriter& out) const;
+  void load(io::CheckpointReader& in);
 
   /// The finite-volume fluid's re-meshings: remesh.csv in `folder` (one line each) and their totals
   /// for the summary (count, worst conservation errors, BDF1 restarts; the wall time is in the csv and

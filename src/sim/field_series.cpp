@@ -22,6 +22,8 @@ FieldSeries::FieldSeries(std::filesystem::path folder) : folder_(std::move(folde
 
 void FieldSeries::add(const fluid::fv::Solver& solver, const std::string& name) {
   solver.write_vtu(folder_ / name);
+  // A continued run that repeats steps past its checkpoint writes their frames again: replaced, not listed twice.
+  std::erase_if(frames_, [&name](const auto& frame) { return frame.second == name; });
   frames_.emplace_back(solver.time(), name);
   fluid::fv::write_pvd(folder_ / "flow.pvd", frames_);
   std::string text = "time,file\n";

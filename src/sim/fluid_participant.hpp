@@ -22,11 +22,17 @@ class FluidParticipant final : public coupling::Participant {
   coupling::DataMap start() override;
   coupling::DataMap solve(double dt, const coupling::DataMap& inputs) override;
   void accept() override;
+  /// The loads of the accepted step, its time and the fluid model's state.
+  void save(io::CheckpointWriter& out) const override;
+  void load(io::CheckpointReader& in) override;
   /// Loads of the last solve (or of start()).
   const fluid::FluidLoads& loads() const { return loads_; }
 
  private:
   coupling::DataMap evaluate(double time, double dt, const coupling::DataMap& motion);
+  /// The fluid model's view of the flying body's data.
+  void kinematics(const coupling::DataMap& motion, fluid::BodyState& body,
+                  std::vector<fluid::StripState>& strips) const;
 
   fluid::FluidModel& model_;
   std::vector<double> widths_;

@@ -21,6 +21,9 @@ struct Scenario {
   /// Builds the scenario's models from the case and throws what `run` would throw for bad input,
   /// without writing anything: `bfsi run` calls it before it creates the run folder.
   std::function<void(const io::Case& config)> validate;
+  /// The section of its end_time and time_step keys if the scenario writes checkpoints and can be
+  /// continued from one (`bfsi run --restart`); empty if not.
+  std::string steps_section = {};
 };
 
 /// Every scenario bfsi knows, in the order the reference lists them.

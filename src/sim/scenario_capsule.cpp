@@ -39,13 +39,15 @@ void validate_capsule(const io::Case& config) {
 nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) {
   auto log = core::logger("capsule");
   CoupledModels models(config, config.boolean("capsule.with_strip"));
-  models.scheme.initialize(0.0);  // the initial data: a steady flow solve for the finite-volume fluid
+  RunCheckpoints checkpoints(config, folder, {"history.csv", "strip_shapes.csv", "coupling.csv"});
+  const bool append = checkpoints.restarting();  // a restart reads the models' state instead
+  if (!append) models.scheme.initialize(0.0);    // the initial data: a steady flow solve for the finite-volume fluid
   body::FlyingBody& flying = models.flying;
   const auto& fluid = models.fluid_model;
   FluidParticipant& fluid_side = models.fluid_side;
   coupling::CouplingScheme& scheme = models.scheme;
   const auto& stations = models.strips.stations;
-  scheme.write_statistics(folder.file("coupling.csv"));
+  scheme.write_statistics(folder.file("coupling.csv"), append);
 
   const TimeLoop loop(config);
   const double dt = loop.dt, analysis_start = loop.analysis_start;
@@ -57,14 +59,19 @@ nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) 
       folder.file("history.csv"),
       {"t", "pitch_deg", "pitch_rate_deg_s", "pitch_acceleration_deg_s2", "incidence_deg", "body_force_x",
        "body_force_y", "body_moment", "c_a", "c_n", "c_m", "strip_axial", "strip_normal", "strip_moment_cg",
-       "strip_tip_deflection", "coupling_iterations", "angular_momentum", "energy"});
-  io::CsvWriter shapes(folder.file("strip_shapes.csv"), {"t", "station", "x", "y"});
+       "strip_tip_deflection", "coupling_iterations", "angular_momentum", "energy"},
+      append);
+  io::CsvWriter shapes(folder.file("strip_shapes.csv"), {"t", "station", "x", "y"}, append);
 
   std::vector<double> times, pitch_deg;
   double max_acceleration = 0.0, max_tip = 0.0;
   double previous_rate = flying.body().state().pitch_rate(), previous_time = 0.0;
   Means means;
   long snapshot_next = 0;
+  RunState running;  // what a restart carries over
+  running.add(times).add(pitch_deg).add(max_acceleration).add(max_tip).add(previous_rate).add(previous_time);
+  running.add(means.c_a).add(means.c_n).add(means.c_m).add(means.c_a_total).add(means.c_n_total).add(means.c_m_total);
+  running.add(means.weight).add(snapshot_next);
 
   const auto record = [&](long step, int iterations) {
     models.write_fields(folder, step, n_steps);
@@ -121,7 +128,8 @@ nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) 
 
   const long steps_done = models.advance(
       dt, n_steps, record,
-      [&](int iterations) { return fmt::format("pitch {:+.2f} deg, {} it", pitch_deg.back(), iterations); }, "capsule");
+      [&](int iterations) { return fmt::format("pitch {:+.2f} deg, {} it", pitch_deg.back(), iterations); }, "capsule",
+      checkpoints, running);
 
   const Oscillation pitch = analyse_oscillation(times, pitch_deg, analysis_start);
   const double w = std::max(means.weight, 1.0);
@@ -176,7 +184,7 @@ void declare_capsule_schema(io::Schema& schema) {
 
 Scenario capsule_scenario() {
   return {"capsule", "A body pitching about its CG in a free stream, with or without a strip", run_capsule,
-          validate_capsule};
+          validate_capsule, "simulation"};
 }
 
 }  // namespace bfsi::sim

@@ -71,12 +71,14 @@ nlohmann::json run_fsi(const io::Case& config, const io::RunFolder& folder) {
   auto log = core::logger("fsi");
   check_fsi_case(config);
   CoupledModels models(config, true);
-  models.scheme.initialize(0.0);  // the initial flow: a steady solve on the undeformed plate
+  RunCheckpoints checkpoints(config, folder, {"history.csv", "strip_shapes.csv", "coupling.csv"});
+  const bool append = checkpoints.restarting();  // a restart reads the models' state instead
+  if (!append) models.scheme.initialize(0.0);    // the initial flow: a steady solve on the undeformed plate
   const body::FlyingBody& flying = models.flying;
   const FluidParticipant& fluid_side = models.fluid_side;
   coupling::CouplingScheme& scheme = models.scheme;
   const auto* fv = dynamic_cast<const fluid::fv::FvFluidModel*>(models.fluid_model.get());
-  scheme.write_statistics(folder.file("coupling.csv"));
+  scheme.write_statistics(folder.file("coupling.csv"), append);
 
   const TimeLoop loop(config);
   const double dt = loop.dt, analysis_start = loop.analysis_start;
@@ -86,15 +88,19 @@ nlohmann::json run_fsi(const io::Case& config, const io::RunFolder& folder) {
 
   // The benchmark's frame is the mesh's (stream along +x): the coupling's inertial x is mirrored.
   const auto mesh_frame = [](const Vector2& v) { return Vector2(-v.x(), v.y()); };
-  const Vector2 tip0 = mesh_frame(flying.station_positions(0).back());
+  Vector2 tip0 = mesh_frame(flying.station_positions(0).back());
 
   io::CsvWriter history(folder.file("history.csv"),
                         {"t", "tip_dx", "tip_dy", "body_drag", "body_lift", "plate_drag", "plate_lift", "drag", "lift",
                          "root_force_x", "root_force_y", "root_moment", "coupling_iterations", "inner_iterations",
-                         "rbf_centres", "min_volume_ratio", "min_scaled_jacobian", "remeshes"});
-  io::CsvWriter shapes(folder.file("strip_shapes.csv"), {"t", "station", "x", "y"});
+                         "rbf_centres", "min_volume_ratio", "min_scaled_jacobian", "remeshes"},
+                        append);
+  io::CsvWriter shapes(folder.file("strip_shapes.csv"), {"t", "station", "x", "y"}, append);
   std::vector<double> times, tip_dx, tip_dy, drag, lift, plate_lift;
   long snapshot_next = 0;
+  RunState running;  // what a restart carries over
+  running.add(times).add(tip_dx).add(tip_dy).add(drag).add(lift).add(plate_lift).add(snapshot_next);
+  running.add(tip0.x()).add(tip0.y());
 
   const auto record = [&](long step, int iterations) {
     models.write_fields(folder, step, n_steps);
@@ -144,7 +150,7 @@ nlohmann::json run_fsi(const io::Case& config, const io::RunFolder& folder) {
       [&](int iterations) {
         return fmt::format("tip dy {:+.3e} m, lift {:+.3e} N/m, {} it", tip_dy.back(), lift.back(), iterations);
       },
-      "fsi");
+      "fsi", checkpoints, running);
 
   const Cycle dx = last_cycle(times, tip_dx, analysis_start), dy = last_cycle(times, tip_dy, analysis_start);
   const Cycle cd = last_cycle(times, drag, analysis_start), cl = last_cycle(times, lift, analysis_start);
@@ -176,7 +182,7 @@ Scenario fsi_scenario() {
   return {"fsi",
           "A body held at rest (body.motion = fixed) with its elastic strip in the finite-volume flow (or alone): "
           "the FSI benchmarks (flap behind a square, Turek-Hron FSI and CSM)",
-          run_fsi, validate_fsi};
+          run_fsi, validate_fsi, "simulation"};
 }
 
 }  // namespace bfsi::sim

@@ -9,6 +9,7 @@
 #include "core/log.hpp"
 #include "core/progress.hpp"
 #include "io/files.hpp"
+#include "sim/run_checkpoint.hpp"
 #include "sim/scenario.hpp"
 #include "structure/strip_case.hpp"
 
@@ -38,9 +39,12 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
   const double dt = config.real("vacuum.time_step");
   const long n_steps = step_count(config, "vacuum.end_time", "vacuum.time_step");
   const long output_every = config.integer("vacuum.output_every");
-  io::CsvWriter history(folder.file("history.csv"), {"t", "pitch", "rate", "x", "y", "vx", "vy", "linear_momentum_x",
-                                                     "linear_momentum_y", "angular_momentum", "kinetic_energy",
-                                                     "strain_energy", "energy", "tip_deflection", "newton_iterations"});
+  RunCheckpoints checkpoints(config, folder, {"history.csv"});
+  io::CsvWriter history(
+      folder.file("history.csv"),
+      {"t", "pitch", "rate", "x", "y", "vx", "vy", "linear_momentum_x", "linear_momentum_y", "angular_momentum",
+       "kinetic_energy", "strain_energy", "energy", "tip_deflection", "newton_iterations"},
+      checkpoints.restarting());
   const auto write = [&](double t) {
     const body::BodyState& s = flyer.body().state();
     const body::SystemInvariants inv = flyer.invariants();
@@ -49,13 +53,27 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
                  inv.linear_momentum.x(), inv.linear_momentum.y(), inv.angular_momentum, inv.kinetic_energy,
                  inv.strain_energy, inv.energy(), tip, static_cast<double>(flyer.last_iterations())});
   };
-  const body::SystemInvariants start = flyer.invariants();
-  write(0.0);
+  body::SystemInvariants start = flyer.invariants();
   double drift_linear = 0.0, drift_angular = 0.0, drift_energy = 0.0, max_tip = 0.0, max_pitch = 0.0;
   long newton_total = 0;
+  RunState running;  // what a restart carries over, with the body
+  running.add(start.linear_momentum.x()).add(start.linear_momentum.y()).add(start.angular_momentum);
+  running.add(start.kinetic_energy).add(start.strain_energy).add(start.potential_energy);
+  running.add(drift_linear).add(drift_angular).add(drift_energy).add(max_tip).add(max_pitch).add(newton_total);
+  const RunCheckpoints::Save save = [&](io::CheckpointWriter& out) {
+    flyer.save(out);
+    running.save(out);
+  };
+  const long first_step = checkpoints.restarting() ? checkpoints.restore(n_steps,
+                                                                         [&](io::CheckpointReader& in) {
+                                                                           flyer.load(in);
+                                                                           running.load(in);
+                                                                         })
+                                                   : 0;
+  if (first_step == 0) write(0.0);
   core::Progress progress("vacuum", static_cast<std::size_t>(n_steps));
   long steps_done = n_steps;
-  for (long n = 1; n <= n_steps; ++n) {
+  for (long n = first_step + 1; n <= n_steps; ++n) {
     flyer.solve(dt, body::FlyingBodyLoads{});
     flyer.accept();
     const double t = static_cast<double>(n) * dt;
@@ -74,8 +92,10 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
     newton_total += flyer.last_iterations();
     if (n % output_every == 0 || n == n_steps) write(t);
     progress.update(static_cast<std::size_t>(n));
-    if (core::interrupt_requested()) {  // SIGINT / SIGTERM: the step is complete, stop here
-      if (n % output_every != 0 && n != n_steps) write(t);
+    const bool stop = core::interrupt_requested();  // SIGINT / SIGTERM: the step is complete, stop here
+    if (stop && n % output_every != 0 && n != n_steps) write(t);
+    checkpoints.after_step(n, t, stop || n == n_steps, save);
+    if (stop) {
       steps_done = n;
       break;
     }
@@ -102,7 +122,7 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
 Scenario vacuum_scenario() {
   return Scenario{"vacuum",
                   "Flying body with strips in vacuum, started with a pitch rate: momentum and energy conservation",
-                  run_vacuum, validate_vacuum};
+                  run_vacuum, validate_vacuum, "vacuum"};
 }
 
 }  // namespace bfsi::sim

@@ -162,6 +162,32 @@ void ModalStrip::accept() {
   has_trial_ = false;
 }
 
+void ModalStrip::save(io::CheckpointWriter& out) const {
+  const State& s = accepted_;
+  out.tag("modal strip");
+  for (const Vector* v : {&s.x, &s.v, &s.a, &s.q, &s.q_base}) out.vector(*v);
+  out.real(s.omega_sq);
+  out.real(s.omega);
+  out.vector2(s.load_force);
+  out.real(s.load_moment);
+  structure::save(out, s.reaction);
+}
+
+void ModalStrip::load(io::CheckpointReader& in) {
+  in.read_tag("modal strip");
+  State s;
+  const Eigen::Index n_modes = modes_.omega.size();
+  for (Vector* v : {&s.x, &s.v, &s.a}) *v = in.vector(n_modes, "the strip's modal coordinates");
+  for (Vector* v : {&s.q, &s.q_base}) *v = in.vector();
+  s.omega_sq = in.real();
+  s.omega = in.real();
+  s.load_force = in.vector2();
+  s.load_moment = in.real();
+  structure::load(in, s.reaction);
+  accepted_ = std::move(s);
+  has_trial_ = false;
+}
+
 void ModalStrip::set_time_integration(const GeneralizedAlpha& method) {
   options_.integrator = StripIntegrator::generalized_alpha;
   alpha_ = method;

@@ -48,6 +48,8 @@ class ModalStrip final : public StripModel {
   double moment_of_inertia_about_root() const override;
   Vector2 relative_linear_momentum() const override;
   double relative_angular_momentum() const override;
+  void save(io::CheckpointWriter& out) const override;
+  void load(io::CheckpointReader& in) override;
 
   const ModeSet& modes() const { return modes_; }
   /// Modal coordinates eta, eta', eta'' of the current state (last solve, or accepted).

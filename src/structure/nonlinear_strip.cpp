@@ -389,6 +389,33 @@ void NonlinearStrip::accept() {
   has_trial_ = false;
 }
 
+void NonlinearStrip::save(io::CheckpointWriter& out) const {
+  const State& s = accepted_;
+  out.tag("nonlinear strip");
+  out.integer(n_elements_);
+  for (const Vector* v : {&s.d, &s.v, &s.a}) out.vector(*v);
+  structure::save(out, s.loads);
+  structure::save(out, s.base);
+  structure::save(out, s.reaction);
+  out.integer(s.iterations);
+}
+
+void NonlinearStrip::load(io::CheckpointReader& in) {
+  in.read_tag("nonlinear strip");
+  if (const auto n = in.integer(); n != n_elements_) {
+    in.fail(fmt::format("the checkpoint's nonlinear strip has {} elements, this case's {}", n, n_elements_));
+  }
+  State s;
+  const Eigen::Index n_dofs = 3 * static_cast<Eigen::Index>(n_elements_);
+  for (Vector* v : {&s.d, &s.v, &s.a}) *v = in.vector(n_dofs, "the strip's degrees of freedom");
+  structure::load(in, s.loads);
+  structure::load(in, s.base);
+  structure::load(in, s.reaction);
+  s.iterations = static_cast<int>(in.integer());
+  accepted_ = std::move(s);
+  has_trial_ = false;
+}
+
 void NonlinearStrip::solve_static(const StripLoads& loads, const BaseMotion& base) {
   check_loads(loads);
   BaseMotion steady = base;

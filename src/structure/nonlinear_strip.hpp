@@ -50,6 +50,8 @@ class NonlinearStrip final : public StripModel {
   double moment_of_inertia_about_root() const override;
   Vector2 relative_linear_momentum() const override;
   double relative_angular_momentum() const override;
+  void save(io::CheckpointWriter& out) const override;
+  void load(io::CheckpointReader& in) override;
 
   int n_elements() const { return n_elements_; }
   /// Section rotations theta at the nodes (rad), current state.

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/types.hpp"
+#include "io/checkpoint.hpp"
 #include "structure/generalized_alpha.hpp"
 
 namespace bfsi::structure {
@@ -48,6 +49,40 @@ struct RootReaction {
 
 /// A strip model. It keeps an accepted state at t_n; solve() computes the state at t_n + dt and may
 /// be called again and again (strong coupling) without changing the accepted state; accept() commits.
+/// Loads, base motion and root reaction as checkpoint records, and back.
+inline void save(io::CheckpointWriter& out, const StripLoads& loads) {
+  out.reals(loads.tangential);
+  out.reals(loads.normal);
+  out.reals(loads.pressure);
+  out.vector2(loads.tip_force);
+}
+inline void load(io::CheckpointReader& in, StripLoads& loads) {
+  loads.tangential = in.reals();
+  loads.normal = in.reals();
+  loads.pressure = in.reals();
+  loads.tip_force = in.vector2();
+}
+inline void save(io::CheckpointWriter& out, const BaseMotion& base) {
+  out.vector2(base.acceleration);
+  out.vector2(base.state_terms);
+  out.real(base.angular_velocity);
+  out.real(base.angular_acceleration);
+}
+inline void load(io::CheckpointReader& in, BaseMotion& base) {
+  base.acceleration = in.vector2();
+  base.state_terms = in.vector2();
+  base.angular_velocity = in.real();
+  base.angular_acceleration = in.real();
+}
+inline void save(io::CheckpointWriter& out, const RootReaction& reaction) {
+  out.vector2(reaction.force);
+  out.real(reaction.moment);
+}
+inline void load(io::CheckpointReader& in, RootReaction& reaction) {
+  reaction.force = in.vector2();
+  reaction.moment = in.real();
+}
+
 class StripModel {
  public:
   virtual ~StripModel() = default;
@@ -99,6 +134,16 @@ class StripModel {
   /// h_rel = integral of rhoA (r x v_rel)_z ds (kg m^2/s), about the root (plus that of rhoI
   /// theta' for a model with rotary inertia)
   virtual double relative_angular_momentum() const = 0;
+
+  /// The accepted state (after accept()) as checkpoint records, and back: after load() the model is
+  /// where it was at save(), so that its next steps are bitwise those it would have taken. A model
+  /// without this support says so when a run writes a checkpoint.
+  virtual void save(io::CheckpointWriter& /*out*/) const {
+    throw core::LogicError(name() + ": this strip model cannot write a checkpoint (restart)");
+  }
+  virtual void load(io::CheckpointReader& /*in*/) {
+    throw core::LogicError(name() + ": this strip model cannot read a checkpoint (restart)");
+  }
 };
 
 }  // namespace bfsi::structure

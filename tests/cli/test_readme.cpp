@@ -67,6 +67,10 @@ TEST(Readme, EveryCommandShownRunsAsWritten) {
     for (const auto& [prefix, extra] : shortenings()) {
       if (command.rfind(prefix, 0) == 0) arguments += extra;
     }
+    // A continued run goes beyond the shortened run it continues.
+    if (command.rfind("bfsi run ", 0) == 0 && command.find(" --restart ") != std::string::npos) {
+      arguments += " --set simulation.end_time=1.5";
+    }
     const auto result = bfsi::testing::run_process("cd " + dir.string() + " && " + BFSI_EXECUTABLE, "-q " + arguments,
                                                    dir / "stderr.txt");
     EXPECT_EQ(result.code, 0) << arguments << "\n" << result.err << result.out;

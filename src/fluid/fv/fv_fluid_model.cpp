@@ -358,6 +358,76 @@ FluidLoads FvFluidModel::solve(double /*time*/, double dt, const BodyState& body
   return loads(body, strips);
 }
 
+void FvFluidModel::save(io::CheckpointWriter& out) const {
+  out.tag("fv fluid");
+  out.integer(static_cast<std::int64_t>(remeshings_.size()));
+  if (!remeshings_.empty()) {
+    out.integer(remeshings_.front().step);
+    return;
+  }
+  solver_->save(out);
+  for (double v : {last_body_.cg_position.x(), last_body_.cg_position.y(), last_body_.cg_velocity.x(),
+                   last_body_.cg_velocity.y(), last_body_.pitch, last_body_.pitch_rate}) {
+    out.real(v);
+  }
+  out.integer(steps_since_remesh_);
+  out.integer(inner_);
+  out.real(step_reference_);
+  out.integer(quality_.n_cells);
+  out.integer(quality_.n_invalid);
+  out.integer(quality_.first_invalid);
+  for (double v : {quality_.min_volume_ratio, quality_.max_volume_ratio, quality_.min_scaled_jacobian,
+                   quality_.min_scaled_jacobian_reference}) {
+    out.real(v);
+  }
+  out.integer(rbf_report_.n_control_points);
+  out.integer(rbf_report_.n_centres);
+  out.integer(rbf_report_.iterations);
+  out.real(rbf_report_.max_displacement);
+  out.real(rbf_report_.max_error);
+}
+
+void FvFluidModel::load(io::CheckpointReader& in, const BodyState& initial_body,
+                        const std::vector<StripState>& initial_strips) {
+  in.read_tag("fv fluid");
+  if (const std::int64_t n = in.integer(); n > 0) {
+    in.fail(
+        fmt::format("the finite-volume mesh was made again {} times (first before step {}); a re-meshed run "
+                    "cannot be continued (its new mesh is not in the checkpoint): run it again from the start",
+                    n, in.integer() + 1));
+  }
+  // The mesh placed at the initial pose, as the initial solve placed it; then the saved step on it.
+  attach_strips(initial_body, initial_strips);
+  {
+    mesh::Mesh m = solver_->mesh();
+    m.set_nodes(pose(initial_body, initial_strips));
+    solver_ = std::make_unique<Solver>(std::move(m), settings_);
+  }
+  solver_->set_freestream();
+  solver_->load(in);
+  for (double* v : {&last_body_.cg_position.x(), &last_body_.cg_position.y(), &last_body_.cg_velocity.x(),
+                    &last_body_.cg_velocity.y(), &last_body_.pitch, &last_body_.pitch_rate}) {
+    *v = in.real();
+  }
+  steps_since_remesh_ = static_cast<int>(in.integer());
+  inner_ = static_cast<int>(in.integer());
+  step_reference_ = in.real();
+  quality_.n_cells = static_cast<mesh::Index>(in.integer());
+  quality_.n_invalid = static_cast<mesh::Index>(in.integer());
+  quality_.first_invalid = static_cast<mesh::Index>(in.integer());
+  for (double* v : {&quality_.min_volume_ratio, &quality_.max_volume_ratio, &quality_.min_scaled_jacobian,
+                    &quality_.min_scaled_jacobian_reference}) {
+    *v = in.real();
+  }
+  rbf_report_.n_control_points = static_cast<mesh::Index>(in.integer());
+  rbf_report_.n_centres = static_cast<mesh::Index>(in.integer());
+  rbf_report_.iterations = static_cast<int>(in.integer());
+  rbf_report_.max_displacement = in.real();
+  rbf_report_.max_error = in.real();
+  accepted_ = solver_->save_step();
+  trial_ = false;
+}
+
 void FvFluidModel::accept() {
   if (trial_) ++steps_since_remesh_;
   trial_ = false;

@@ -85,6 +85,12 @@ class FvFluidModel final : public FluidModel {
   void accept() override;
   double flight_speed() const override;
   double dynamic_pressure() const override;
+  /// The solver's step (flow, time levels, mesh nodes and motion), the last pose, quality and RBF fit:
+  /// load() places the mesh at the initial pose as the initial solve did, then restores them. A model
+  /// that has re-meshed writes only that fact, and load() refuses it (the re-made mesh is not saved).
+  void save(io::CheckpointWriter& out) const override;
+  void load(io::CheckpointReader& in, const BodyState& initial_body,
+            const std::vector<StripState>& initial_strips) override;
 
   const Solver& solver() const { return *solver_; }
   /// Pseudo-time iterations of the last solve.

@@ -4,12 +4,11 @@
 #include <fmt/format.h>
 
 #include <cstdint>
-#include <cstring>
-#include <fstream>
 
 #include "core/error.hpp"
 #include "fluid/fv/ale.hpp"
 #include "fluid/fv/vtu.hpp"
+#include "io/checkpoint.hpp"
 
 namespace bfsi::fluid::fv {
 
@@ -160,170 +159,102 @@ void Solver::restore_step(const StepSnapshot& snapshot) {
 
 namespace {
 
-constexpr char kMagic[16] = "bfsi-fv-ckpt-v2";
-
-/// Binary records of a checkpoint: sizes as 64-bit integers, values as doubles, in host byte order.
-class Writer {
- public:
-  explicit Writer(std::ofstream& out) : out_(out) {}
-  void integer(std::int64_t v) { out_.write(reinterpret_cast<const char*>(&v), sizeof v); }
-  void real(double v) { out_.write(reinterpret_cast<const char*>(&v), sizeof v); }
-  void reals(const std::vector<double>& v) {
-    integer(static_cast<std::int64_t>(v.size()));
-    out_.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(double)));
-  }
-  void vectors(const std::vector<Vector3>& v) {
-    integer(static_cast<std::int64_t>(v.size()));
-    for (const Vector3& x : v) {
-      for (int k = 0; k < 3; ++k) real(x[k]);
-    }
-  }
-
- private:
-  std::ofstream& out_;
-};
-
-class Reader {
- public:
-  Reader(std::ifstream& in, const std::filesystem::path& file) : in_(in), file_(file) {}
-  std::int64_t integer() {
-    std::int64_t v = 0;
-    read(&v, sizeof v);
-    return v;
-  }
-  double real() {
-    double v = 0.0;
-    read(&v, sizeof v);
-    return v;
-  }
-  std::vector<double> reals(std::size_t expected) {
-    const std::int64_t n = integer();
-    BFSI_REQUIRE(n >= 0 && static_cast<std::size_t>(n) == expected,
-                 core::InputError(fmt::format("{}: checkpoint holds {} values where this mesh needs {}", file_.string(),
-                                              n, expected)));
-    std::vector<double> v(static_cast<std::size_t>(n));
-    read(v.data(), v.size() * sizeof(double));
-    return v;
-  }
-  std::vector<Vector3> vectors(std::size_t expected) {
-    const std::int64_t n = integer();
-    BFSI_REQUIRE(n >= 0 && static_cast<std::size_t>(n) == expected,
-                 core::InputError(fmt::format("{}: checkpoint holds {} vectors where this mesh needs {}",
-                                              file_.string(), n, expected)));
-    std::vector<Vector3> v(static_cast<std::size_t>(n));
-    for (Vector3& x : v) {
-      for (int k = 0; k < 3; ++k) x[k] = real();
-    }
-    return v;
-  }
-
- private:
-  void read(void* data, std::size_t bytes) {
-    in_.read(static_cast<char*>(data), static_cast<std::streamsize>(bytes));
-    BFSI_REQUIRE(in_.good(), core::InputError(fmt::format("{}: checkpoint is truncated", file_.string())));
-  }
-  std::ifstream& in_;
-  const std::filesystem::path& file_;
-};
+constexpr const char* kMagic = "bfsi-fv-ckpt-v2";
 
 }  // namespace
 
-void Solver::write_checkpoint(const std::filesystem::path& file) const {
+void Solver::save(io::CheckpointWriter& w) const {
   const StepSnapshot s = save_step();
   const mesh::Mesh& m = mesh();
-  std::filesystem::path tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    BFSI_REQUIRE(out.good(), core::RuntimeError(fmt::format("{}: cannot write the checkpoint", tmp.string())));
-    out.write(kMagic, sizeof kMagic);
-    Writer w(out);
-    w.integer(m.n_cells());
-    w.integer(m.n_faces());
-    w.integer(problem_.state().n_vars());
-    w.real(reference_volume_);
-    w.real(s.time);
-    w.integer(s.steps);
-    w.real(s.discrete.circulation);
-    w.integer(s.discrete.has_residual ? 1 : 0);
-    w.reals(s.discrete.conservative);
-    w.reals(s.discrete.residual.values.data());
-    w.vectors(s.discrete.residual.pressure_force);
-    w.vectors(s.discrete.residual.viscous_force);
-    w.integer(s.levels.has_previous() ? 1 : 0);
-    w.real(s.levels.dt_previous);
-    if (s.levels.has_previous()) {
-      w.reals(s.levels.previous);
-      w.reals(s.levels.volume_previous);
-      w.reals(s.levels.volume_current);
-    }
-    // A moving mesh: where it is, how it moves, and the motion of the previous step.
-    w.integer(s.moving ? 1 : 0);
-    if (s.moving) {
-      w.vectors(s.nodes);
-      w.reals(s.grid_speeds);
-      w.vectors(s.wall_velocities);
-      w.integer(s.levels.nodes_previous.empty() ? 0 : 1);
-      if (!s.levels.nodes_previous.empty()) {
-        w.vectors(s.levels.nodes_previous);
-        w.reals(s.levels.swept_previous);
-      }
-    }
-    out.flush();
-    BFSI_REQUIRE(out.good(), core::RuntimeError(fmt::format("{}: writing the checkpoint failed", tmp.string())));
+  w.integer(m.n_cells());
+  w.integer(m.n_faces());
+  w.integer(problem_.state().n_vars());
+  w.real(reference_volume_);
+  w.real(s.time);
+  w.integer(s.steps);
+  w.real(s.discrete.circulation);
+  w.boolean(s.discrete.has_residual);
+  w.reals(s.discrete.conservative);
+  w.reals(s.discrete.residual.values.data());
+  w.vectors(s.discrete.residual.pressure_force);
+  w.vectors(s.discrete.residual.viscous_force);
+  w.boolean(s.levels.has_previous());
+  w.real(s.levels.dt_previous);
+  if (s.levels.has_previous()) {
+    w.reals(s.levels.previous);
+    w.reals(s.levels.volume_previous);
+    w.reals(s.levels.volume_current);
   }
-  std::filesystem::rename(tmp, file);
+  // A moving mesh: where it is, how it moves, and the motion of the previous step.
+  w.boolean(s.moving);
+  if (s.moving) {
+    w.vectors(s.nodes);
+    w.reals(s.grid_speeds);
+    w.vectors(s.wall_velocities);
+    w.boolean(!s.levels.nodes_previous.empty());
+    if (!s.levels.nodes_previous.empty()) {
+      w.vectors(s.levels.nodes_previous);
+      w.reals(s.levels.swept_previous);
+    }
+  }
 }
 
-void Solver::read_checkpoint(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  BFSI_REQUIRE(in.good(), core::InputError(fmt::format("{}: no checkpoint there (cannot open it)", file.string())));
-  char magic[sizeof kMagic] = {};
-  in.read(magic, sizeof magic);
-  BFSI_REQUIRE(in.good() && std::memcmp(magic, kMagic, sizeof kMagic) == 0,
-               core::InputError(fmt::format("{}: not a bfsi flow checkpoint", file.string())));
+void Solver::load(io::CheckpointReader& r) {
   const mesh::Mesh& m = mesh();
-  Reader r(in, file);
   const std::int64_t cells = r.integer(), faces = r.integer(), vars = r.integer();
   const double volume = r.real();
-  BFSI_REQUIRE(
-      cells == m.n_cells() && faces == m.n_faces() && vars == problem_.state().n_vars() &&
-          std::abs(volume - reference_volume_) <= 1e-12 * std::abs(volume),
-      core::InputError(fmt::format("{}: the checkpoint was written for a mesh of {} cells and {} faces "
-                                   "(volume {:.10g}); this case has {} cells and {} faces (volume {:.10g})",
-                                   file.string(), cells, faces, volume, m.n_cells(), m.n_faces(), reference_volume_)));
+  if (cells != m.n_cells() || faces != m.n_faces() || vars != problem_.state().n_vars() ||
+      !(std::abs(volume - reference_volume_) <= 1e-12 * std::abs(volume))) {
+    r.fail(
+        fmt::format("the checkpoint was written for a mesh of {} cells and {} faces (volume {:.10g}); this case "
+                    "has {} cells and {} faces (volume {:.10g})",
+                    cells, faces, volume, m.n_cells(), m.n_faces(), reference_volume_));
+  }
   StepSnapshot s;
   s.time = r.real();
   s.steps = static_cast<int>(r.integer());
   s.discrete.circulation = r.real();
-  s.discrete.has_residual = r.integer() != 0;
+  s.discrete.has_residual = r.boolean();
   const std::size_t n_values = problem_.state().conservative().data().size();
   const auto n_boundary = static_cast<std::size_t>(m.n_boundary_faces());
-  s.discrete.conservative = r.reals(n_values);
+  const auto n_cells = static_cast<std::size_t>(m.n_cells());
+  s.discrete.conservative = r.reals(n_values, "the flow");
   s.discrete.residual = problem_.spatial().make_residual(problem_.state().n_vars());
-  s.discrete.residual.values.data() = r.reals(n_values);
-  s.discrete.residual.pressure_force = r.vectors(n_boundary);
-  s.discrete.residual.viscous_force = r.vectors(n_boundary);
-  const bool has_previous = r.integer() != 0;
+  s.discrete.residual.values.data() = r.reals(n_values, "the residual");
+  s.discrete.residual.pressure_force = r.vectors(n_boundary, "the wall pressure forces");
+  s.discrete.residual.viscous_force = r.vectors(n_boundary, "the wall viscous forces");
+  const bool has_previous = r.boolean();
   s.levels.dt_previous = r.real();
   if (has_previous) {
-    s.levels.previous = r.reals(n_values);
-    s.levels.volume_previous = r.reals(static_cast<std::size_t>(m.n_cells()));
-    s.levels.volume_current = r.reals(static_cast<std::size_t>(m.n_cells()));
+    s.levels.previous = r.reals(n_values, "the previous time level");
+    s.levels.volume_previous = r.reals(n_cells, "the previous cell volumes");
+    s.levels.volume_current = r.reals(n_cells, "the cell volumes");
   }
-  s.moving = r.integer() != 0;
+  s.moving = r.boolean();
   s.nodes = m.nodes();
   if (s.moving) {
     const auto n_nodes = static_cast<std::size_t>(m.n_nodes());
-    s.nodes = r.vectors(n_nodes);
-    s.grid_speeds = r.reals(static_cast<std::size_t>(m.n_faces()));
-    s.wall_velocities = r.vectors(n_boundary);
-    if (r.integer() != 0) {
-      s.levels.nodes_previous = r.vectors(n_nodes);
-      s.levels.swept_previous = r.reals(static_cast<std::size_t>(m.n_faces()));
+    const auto n_faces = static_cast<std::size_t>(m.n_faces());
+    s.nodes = r.vectors(n_nodes, "the mesh nodes");
+    s.grid_speeds = r.reals(n_faces, "the grid speeds");
+    s.wall_velocities = r.vectors(n_boundary, "the wall velocities");
+    if (r.boolean()) {
+      s.levels.nodes_previous = r.vectors(n_nodes, "the previous mesh nodes");
+      s.levels.swept_previous = r.reals(n_faces, "the previous swept volumes");
     }
   }
   restore_step(s);
+}
+
+void Solver::write_checkpoint(const std::filesystem::path& file) const {
+  io::CheckpointWriter w(file, kMagic);
+  save(w);
+  w.commit();
+}
+
+void Solver::read_checkpoint(const std::filesystem::path& file) {
+  io::CheckpointReader r(file, kMagic, "a bfsi flow checkpoint");
+  load(r);
 }
 
 void Solver::write_vtu(const std::filesystem::path& file) const {

@@ -13,6 +13,7 @@
 
 #include "fluid/fv/discretisation.hpp"
 #include "fluid/fv/time_integrators.hpp"
+#include "io/checkpoint.hpp"
 
 namespace bfsi::fluid::fv {
 
@@ -95,7 +96,11 @@ class Solver {
   /// from a restored snapshot reproduces the first attempt bitwise).
   StepSnapshot save_step() const;
   void restore_step(const StepSnapshot& snapshot);
-  /// Writes the step snapshot to a file, atomically (a temporary file renamed into place).
+  /// The step snapshot as checkpoint records (io/checkpoint.hpp), and back: load() checks that they
+  /// were written for this mesh (io::CheckpointReader::fail otherwise).
+  void save(io::CheckpointWriter& out) const;
+  void load(io::CheckpointReader& in);
+  /// Writes the step snapshot to a file, atomically (a temporary file, fsync, rename).
   void write_checkpoint(const std::filesystem::path& file) const;
   /// Reads a checkpoint written by write_checkpoint for the same mesh; throws core::InputError
   /// naming the file when it is not one, or was written for another mesh.
