@@ -20,7 +20,7 @@ namespace bfsi::io {
 /// `path` stays intact: a process killed while writing leaves the previous checkpoint behind.
 class CheckpointWriter {
  public:
-  /// `magic`: the file kind, at most 15 characters ("bfsi-run-ckpt-v1"). Throws core::RuntimeError.
+  /// `magic`: the file kind, at most 15 characters ("bfsi-run-ckpt-1"). Throws core::RuntimeError.
   CheckpointWriter(std::filesystem::path path, std::string_view magic);
   ~CheckpointWriter();
   CheckpointWriter(const CheckpointWriter&) = delete;

@@ -14,7 +14,7 @@
 namespace bfsi::sim {
 namespace {
 
-constexpr const char* kMagic = "bfsi-run-ckpt-v1";
+constexpr const char* kMagic = "bfsi-run-ckpt-1";
 constexpr const char* kWhat = "a bfsi run checkpoint";
 
 bool restart_may_change(const std::string& key) {
