@@ -93,6 +93,7 @@ void CheckpointWriter::text(const std::string& value) {
 
 std::uintmax_t CheckpointWriter::commit() {
   BFSI_REQUIRE(file_ != nullptr, core::LogicError("CheckpointWriter::commit called twice"));
+  integer(static_cast<std::int64_t>(bytes_ + sizeof(std::int64_t)));  // the trailer: the file's whole size
   const bool flushed = std::fflush(file_) == 0;
   const long kill_at = [] {
     const char* hook = std::getenv(kKillHook);
@@ -130,6 +131,19 @@ CheckpointReader::CheckpointReader(std::filesystem::path path, std::string_view 
   char expected[kMagicSize] = {};
   std::memcpy(expected, magic.data(), std::min(magic.size(), kMagicSize - 1));
   if (!in_.good() || std::memcmp(header, expected, kMagicSize) != 0) fail(fmt::format("not {}", what));
+  // The trailer: a file cut short (a write that never finished, a copy that failed) is refused whole,
+  // before any of its records is believed.
+  std::int64_t trailer = 0;
+  if (size_ >= kMagicSize + sizeof trailer) {
+    in_.seekg(static_cast<std::streamoff>(size_ - sizeof trailer));
+    in_.read(reinterpret_cast<char*>(&trailer), sizeof trailer);
+    in_.seekg(static_cast<std::streamoff>(kMagicSize));
+  }
+  if (!in_.good() || trailer != static_cast<std::int64_t>(size_)) {
+    fail(fmt::format("the checkpoint is truncated ({} bytes; an incomplete write)", size_));
+  }
+  size_ -= sizeof trailer;
+  position_ = kMagicSize;
 }
 
 void CheckpointReader::fail(const std::string& message) const {
@@ -138,7 +152,9 @@ void CheckpointReader::fail(const std::string& message) const {
 
 void CheckpointReader::raw(void* data, std::size_t bytes) {
   if (bytes == 0) return;
+  if (position_ + bytes > size_) fail("the checkpoint is truncated (a record runs past its end)");
   in_.read(static_cast<char*>(data), static_cast<std::streamsize>(bytes));
+  position_ += bytes;
   if (!in_.good()) fail("the checkpoint is truncated");
 }
 

@@ -1,7 +1,7 @@
 // Checkpoints: binary records of a run's state (sizes as 64-bit integers, values as doubles, host byte
-// order) after a 16-byte magic, written atomically (a temporary file, fsync, rename), read back with
-// checks that name the file. One format for every checkpoint of bfsi: `bfsi flow`'s solver state and
-// `bfsi run`'s whole coupled state.
+// order) after a 16-byte magic and before an 8-byte trailer (the file's size), written atomically (a temporary file,
+// fsync, rename), read back with checks that name the file. One format for every checkpoint of bfsi: `bfsi flow`'s
+// solver state and `bfsi run`'s whole coupled state.
 #pragma once
 
 #include <cstdint>
@@ -58,7 +58,8 @@ class CheckpointWriter {
 /// Reads the records of a checkpoint; every failure is a core::InputError naming the file.
 class CheckpointReader {
  public:
-  /// Opens `path` and checks its magic; `what` names the kind in the error ("a bfsi run checkpoint").
+  /// Opens `path` and checks its magic and its trailer (a file cut short is refused at once); `what`
+  /// names the kind in the error ("a bfsi run checkpoint").
   CheckpointReader(std::filesystem::path path, std::string_view magic, std::string_view what);
 
   std::int64_t integer();
@@ -86,7 +87,8 @@ class CheckpointReader {
   std::size_t count();
   std::filesystem::path path_;
   std::ifstream in_;
-  std::uintmax_t size_ = 0;
+  std::uintmax_t size_ = 0;      ///< of the records, without the trailer
+  std::uintmax_t position_ = 0;  ///< bytes read
 };
 
 }  // namespace bfsi::io

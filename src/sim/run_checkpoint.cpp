@@ -45,6 +45,12 @@ std::map<std::string, std::string> parse_fingerprint(const std::string& text) {
 /// The first difference between the case of a checkpoint and this one, "" if none.
 std::string case_difference(const std::string& checkpoint, const std::string& current) {
   const auto there = parse_fingerprint(checkpoint), here = parse_fingerprint(current);
+  // Another scenario first: it differs in many keys, and that one says it all.
+  const auto scenario_there = there.find("case.scenario"), scenario_here = here.find("case.scenario");
+  if (scenario_there != there.end() && scenario_here != here.end() && scenario_there->second != scenario_here->second) {
+    return fmt::format("case.scenario = {} in the checkpoint, {} in this case", scenario_there->second,
+                       scenario_here->second);
+  }
   for (const auto& [key, value] : here) {
     const auto it = there.find(key);
     if (it == there.end()) return fmt::format("{} = {} is not a key of the checkpoint's case", key, value);

@@ -159,7 +159,7 @@ void Solver::restore_step(const StepSnapshot& snapshot) {
 
 namespace {
 
-constexpr const char* kMagic = "bfsi-fv-ckpt-v2";
+constexpr const char* kMagic = "bfsi-fv-ckpt-v3";  // v3: io/checkpoint.hpp records with the size trailer
 
 }  // namespace
 
