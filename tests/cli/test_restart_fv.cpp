@@ -1,6 +1,6 @@
 // Restart of `bfsi run` with the finite-volume fluid (capsule with its strip in a coarse 2D mesh, the
-// regression case capsule_strip_fv_short): 2N steps equal N steps + restart + N steps bitwise; a run
-// that has re-meshed is refused with one line.
+// regression case capsule_strip_fv_short; the flap behind a square, scenario fsi): 2N steps equal N steps
+// + restart + N steps bitwise; a run that has re-meshed is refused with one line.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -57,6 +57,29 @@ TEST(RestartFv, CapsuleWithStripIsBitwise) {
   };
   EXPECT_EQ(responses(dir / "full").dump(), responses(dir / "split").dump());
   EXPECT_TRUE(fs::exists(dir / "split" / "fields" / "flow.pvd"));
+}
+
+TEST(RestartFv, FlapBehindASquareIsBitwise) {
+  // Scenario fsi: the nonlinear plate in the channel flow (the regression case flap_fsi_short), 4 + 4 steps.
+  const auto dir = scratch("flap");
+  const std::string base =
+      "run " + std::string(BFSI_SOURCE_DIR) +
+      "/cases/fsi/flap_square.toml --set fluid.fv.threads=1 --set mesh.square_flap.size=0.016"
+      " --set mesh.square_flap.plate_size=0.0012 --set mesh.square_flap.body_size=0.002"
+      " --set fluid.fv.time.max_iterations=60 --set fluid.fv.time.first_order_iterations=60"
+      " --set simulation.flow_fields=0 --set simulation.snapshots=0 --set simulation.analysis_start=0";
+  ASSERT_EQ(run(dir, base + " --set simulation.end_time=0.016 --out " + (dir / "full").string()).code, 0)
+      << slurp(dir / "stderr.txt");
+  ASSERT_EQ(run(dir, base + " --set simulation.end_time=0.008 --out " + (dir / "split").string()).code, 0);
+  const Result rest = run(dir, base + " --set simulation.end_time=0.016 --restart " + (dir / "split").string());
+  ASSERT_EQ(rest.code, 0) << rest.err;
+  for (const char* file : {"history.csv", "coupling.csv"}) {
+    EXPECT_TRUE(slurp(dir / "full" / file) == slurp(dir / "split" / file)) << file;
+  }
+  const auto responses = [](const fs::path& f) {
+    return nlohmann::json::parse(slurp(f / "summary.json"))["responses"];
+  };
+  EXPECT_EQ(responses(dir / "full").dump(), responses(dir / "split").dump());
 }
 
 TEST(RestartFv, ARemeshedRunIsRefused) {
