@@ -1,6 +1,7 @@
 // Runs many cases in parallel, each as its own `bfsi run` process in its own run folder: one
 // failing or crashing run cannot take the others down, each keeps its log, and a batch that is
-// interrupted resumes by skipping the runs whose folder already holds a finished summary.
+// interrupted resumes by skipping the runs whose folder already holds a finished summary and by
+// continuing unfinished runs from their checkpoints.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -39,5 +40,8 @@ bool finished_before(const BatchJob& job);
 /// as seen from its folder and the resolved file runs again from there.
 std::string resolved_for_folder(const io::Case& loaded, const std::string& file, const std::string& name_key,
                                 const std::string& base_key, const std::filesystem::path& root);
+/// True if `folder` holds a checkpoint from which this job's run can continue (bfsi run --restart):
+/// an unfinished run (interrupted, killed) of the same case and overrides.
+bool continues_from_checkpoint(const BatchJob& job);
 
 }  // namespace bfsi::cli

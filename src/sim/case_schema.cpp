@@ -13,6 +13,7 @@
 #include "fluid/fv/settings.hpp"
 #include "mesh/mesh_case.hpp"
 #include "sim/geometry_series.hpp"
+#include "sim/run_checkpoint.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_capsule.hpp"
 #include "structure/strip_case.hpp"
@@ -39,6 +40,7 @@ io::Schema case_schema() {
   coupling::declare_schema(schema);
   declare_capsule_schema(schema);
   declare_geometry_schema(schema);
+  declare_checkpoint_schema(schema);
   // A step count that overflows or runs for days is a unit slip: an error before any run starts.
   declare_step_count_check(schema, "simulation.end_time", "simulation.time_step");
   declare_step_count_check(schema, "vacuum.end_time", "vacuum.time_step");
