@@ -13,6 +13,11 @@ option(BFSI_WERROR "Treat warnings as errors" OFF)
 option(BFSI_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(BFSI_BUILD_TESTS "Build the tests" ON)
 option(BFSI_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(BFSI_BUILD_FUZZERS "Build the libFuzzer harnesses of fuzz/ with ASan + UBSan (clang only)" OFF)
+if(BFSI_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "BFSI_BUILD_FUZZERS needs clang (libFuzzer is part of clang), not ${CMAKE_CXX_COMPILER_ID}: "
+                      "use the preset 'fuzz' (cmake --preset fuzz) or -DCMAKE_CXX_COMPILER=clang++")
+endif()
 
 include(cmake/BfsiTargets.cmake)
 
@@ -50,6 +55,9 @@ endforeach()
 
 if(BFSI_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(BFSI_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(BFSI_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -19,6 +19,13 @@ if(BFSI_SANITIZE)
                                                 -fno-sanitize-recover=undefined)
   target_link_options(bfsi_options INTERFACE -fsanitize=address,undefined)
 endif()
+# Fuzzing: every library gets libFuzzer's coverage instrumentation and the sanitizers; only the
+# harnesses of fuzz/ link libFuzzer itself (-fsanitize=fuzzer, fuzz/CMakeLists.txt).
+if(BFSI_BUILD_FUZZERS)
+  target_compile_options(bfsi_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                                                -fno-sanitize-recover=undefined)
+  target_link_options(bfsi_options INTERFACE -fsanitize=address,undefined)
+endif()
 
 # bfsi_add_library(NAME SOURCES ... DEPS ...): the library of one folder of src/, target bfsi_NAME.
 function(bfsi_add_library name)

@@ -55,14 +55,16 @@ io::Schema surrogate_schema() {
 }
 
 Surrogate load_surrogate(const std::filesystem::path& file) {
-  const io::Case loaded = surrogate_schema().load_file(file);
+  return surrogate_from_case(surrogate_schema().load_file(file), file.string());
+}
+
+Surrogate surrogate_from_case(const io::Case& loaded, const std::string& source) {
   Surrogate s;
   s.factors = factors_from_case(loaded);
   s.response = loaded.string("surrogate.response");
   std::vector<std::string> names;
   for (auto& f : s.factors) {
-    if (!f.has_range())
-      throw core::InputError(fmt::format("{}: factor '{}' needs low and high", file.string(), f.name));
+    if (!f.has_range()) throw core::InputError(fmt::format("{}: factor '{}' needs low and high", source, f.name));
     names.push_back(f.name);
   }
   const auto& terms = loaded.strings("surrogate.terms");
@@ -89,8 +91,8 @@ Surrogate load_surrogate(const std::filesystem::path& file) {
     }
     ordered.push_back(term);
   }
-  s.model = Model(ordered, names,
-                  loaded.string("surrogate.source").empty() ? file.string() : loaded.string("surrogate.source"));
+  s.model =
+      Model(ordered, names, loaded.string("surrogate.source").empty() ? source : loaded.string("surrogate.source"));
   s.beta.resize(static_cast<Eigen::Index>(coefficients.size()));
   for (std::size_t i = 0; i < coefficients.size(); ++i) s.beta(static_cast<Eigen::Index>(i)) = coefficients[i];
   return s;

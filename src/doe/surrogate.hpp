@@ -35,6 +35,8 @@ io::Schema surrogate_schema();
 
 /// Reads a surrogate file (e.g. the paper's Eq. 27). Throws core::InputError naming file, line and key.
 Surrogate load_surrogate(const std::filesystem::path& file);
+/// The surrogate of a case loaded with surrogate_schema(); `source` names it (the model's default source).
+Surrogate surrogate_from_case(const io::Case& loaded, const std::string& source);
 
 /// Parses "L=0.4,W=0.022" into a coded point over `factors`; unnamed factors are NaN. With `coded`,
 /// the values are coded already. Throws core::InputError for unknown names or bad numbers.

@@ -2,6 +2,7 @@
 // serialises Gmsh's process-wide state, error translation, options that changed names, extraction.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <initializer_list>
 #include <mutex>
@@ -52,6 +53,36 @@ void set_option(std::initializer_list<const char*> names, double value);
 /// The same for the options of a mesh-size field; throws when no name is known.
 void set_field_numbers(int field, std::initializer_list<const char*> names, const std::vector<double>& values);
 void set_field_number(int field, std::initializer_list<const char*> names, double value);
+
+/// One answer of gmsh::model::mesh::getElements: element types, and per type the element tags and
+/// their nodes (tags[t].size() * nodes-per-element of types[t] node tags in nodes[t]).
+struct GmshElements {
+  std::vector<int> types;
+  std::vector<std::vector<std::size_t>> tags, nodes;
+};
+
+/// A physical group one dimension below the cells, with the elements of each of its entities.
+struct GmshGroup {
+  std::string name;  ///< empty: the patch is called patch_<tag>
+  int tag = 0;
+  std::vector<GmshElements> entities;
+};
+
+/// What Gmsh's API returns for a mesh, as plain arrays: the input of mesh_from_gmsh.
+struct GmshArrays {
+  int dim = 0;                         ///< dimension of the cells (2 or 3)
+  std::vector<std::size_t> node_tags;  ///< every node of the model
+  std::vector<double> coords;          ///< x, y, z of each node of node_tags
+  GmshElements cells;                  ///< the elements of dimension `dim`
+  std::vector<GmshGroup> groups;       ///< the physical groups of dimension dim - 1
+};
+
+/// Converts what Gmsh returned into MeshData (only the nodes the cells use, numbered in order of use;
+/// cell_tags and bface_tags keep the element tags). Throws core::InputError, naming `source` and the
+/// element, for an unsupported element type, an element on a node the model does not define, a
+/// node defined twice, and a 2D mesh off the plane z = const; core::LogicError if the arrays break
+/// getElements' contract.
+MeshData mesh_from_gmsh(const GmshArrays& arrays, const std::string& source);
 
 /// Copies the current Gmsh model's mesh into MeshData; `source` names it in errors.
 MeshData extract_model(const std::string& source);

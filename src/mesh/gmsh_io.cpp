@@ -15,6 +15,7 @@
 #include <numbers>
 #include <random>
 #include <set>
+#include <unordered_map>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -138,99 +139,133 @@ int nodes_of_gmsh_type(int gmsh_type) {
 
 }  // namespace
 
-/// Copies the current Gmsh model's mesh into MeshData; `source` names it in errors.
-MeshData extract_model(const std::string& source) {
-  std::vector<std::size_t> node_tags;
-  std::vector<double> coords, parametric;
-  gmsh::model::mesh::getNodes(node_tags, coords, parametric, -1, -1, false, false);
-  BFSI_REQUIRE(!node_tags.empty(), core::InputError(fmt::format("{}: the mesh has no nodes", source)));
+namespace {
 
-  int dim = 0;
-  std::vector<int> types;
-  std::vector<std::vector<std::size_t>> element_tags, element_nodes;
-  for (int d = 3; d >= 2 && dim == 0; --d) {
-    gmsh::model::mesh::getElements(types, element_tags, element_nodes, d, -1);
-    for (const auto& tags : element_tags) {
-      if (!tags.empty()) dim = d;
+/// Index of each node tag in GmshArrays::node_tags: a dense table for Gmsh's usual (nearly)
+/// contiguous numbering, a hash map for sparse tags, so that one huge tag cannot exhaust memory.
+class NodeTagIndex {
+ public:
+  NodeTagIndex(const std::vector<std::size_t>& tags, const std::string& source) {
+    std::size_t max_tag = 0;
+    for (std::size_t t : tags) max_tag = std::max(max_tag, t);
+    dense_ = max_tag <= 4 * tags.size() + 1024;
+    if (dense_) position_.assign(max_tag + 1, k_none);
+    for (std::size_t k = 0; k < tags.size(); ++k) {
+      const std::size_t tag = tags[k];
+      BFSI_REQUIRE(tag > 0, core::InputError(fmt::format("{}: node tag 0 (tags start at 1)", source)));
+      std::size_t& slot = dense_ ? position_[tag] : sparse_.try_emplace(tag, k_none).first->second;
+      BFSI_REQUIRE(slot == k_none, core::InputError(fmt::format("{}: node {} is defined twice", source, tag)));
+      slot = k;
     }
   }
-  BFSI_REQUIRE(dim > 0, core::InputError(fmt::format("{}: no 2D or 3D elements", source)));
+  /// Position of `tag` in node_tags, or k_none.
+  std::size_t find(std::size_t tag) const {
+    if (dense_) return tag < position_.size() ? position_[tag] : k_none;
+    const auto it = sparse_.find(tag);
+    return it == sparse_.end() ? k_none : it->second;
+  }
+  static constexpr std::size_t k_none = std::numeric_limits<std::size_t>::max();
 
-  std::size_t max_tag = 0;
-  for (std::size_t t : node_tags) max_tag = std::max(max_tag, t);
-  std::vector<Index> index_of(max_tag + 1, -1);
+ private:
+  bool dense_ = true;
+  std::vector<std::size_t> position_;
+  std::unordered_map<std::size_t, std::size_t> sparse_;
+};
+
+/// Checks getElements' contract: one node list of the right length per element type.
+void check_block(const GmshElements& block, std::size_t t, int nodes_per_element) {
+  BFSI_REQUIRE(block.tags.size() == block.types.size() && block.nodes.size() == block.types.size(),
+               core::LogicError("mesh_from_gmsh: types, tags and nodes of different lengths"));
+  BFSI_REQUIRE(nodes_per_element < 0 ||
+                   block.nodes[t].size() == block.tags[t].size() * static_cast<std::size_t>(nodes_per_element),
+               core::LogicError(fmt::format("mesh_from_gmsh: {} nodes for {} elements of type {}",
+                                            block.nodes[t].size(), block.tags[t].size(), block.types[t])));
+}
+
+}  // namespace
+
+MeshData mesh_from_gmsh(const GmshArrays& arrays, const std::string& source) {
+  BFSI_REQUIRE(arrays.dim == 2 || arrays.dim == 3, core::InputError(fmt::format("{}: no 2D or 3D elements", source)));
+  BFSI_REQUIRE(!arrays.node_tags.empty(), core::InputError(fmt::format("{}: the mesh has no nodes", source)));
+  BFSI_REQUIRE(arrays.coords.size() == 3 * arrays.node_tags.size(),
+               core::LogicError(fmt::format("mesh_from_gmsh: {} coordinates for {} nodes", arrays.coords.size(),
+                                            arrays.node_tags.size())));
+  const NodeTagIndex positions(arrays.node_tags, source);
+
   MeshData data;
-  data.dim = dim;
-  auto node_index = [&](std::size_t tag) {
-    BFSI_REQUIRE(tag <= max_tag && tag > 0,
-                 core::InputError(fmt::format("{}: element refers to node {}", source, tag)));
-    Index& idx = index_of[tag];
-    if (idx < 0) {
-      // Node tags are not positions: find the coordinates of this tag.
-      idx = static_cast<Index>(data.nodes.size());
-      data.nodes.emplace_back(Vector3::Zero());
+  data.dim = arrays.dim;
+  data.source = source;
+  // MeshData numbers the nodes the cells use in the order the cells use them.
+  std::unordered_map<std::size_t, Index> index_of;
+  std::vector<std::size_t> position_of_index;
+  auto node_index = [&](std::size_t tag, std::size_t element) {
+    const auto [it, inserted] = index_of.try_emplace(tag, static_cast<Index>(position_of_index.size()));
+    if (inserted) {
+      const std::size_t k = positions.find(tag);
+      BFSI_REQUIRE(k != NodeTagIndex::k_none,
+                   core::InputError(fmt::format("{}: element {} is on node {}, which the file does not define", source,
+                                                element, tag)));
+      position_of_index.push_back(k);
     }
-    return idx;
+    return it->second;
   };
-  std::vector<std::size_t> position_of(max_tag + 1, 0);
-  for (std::size_t k = 0; k < node_tags.size(); ++k) position_of[node_tags[k]] = k;
 
   std::vector<Index> local;
-  for (std::size_t t = 0; t < types.size(); ++t) {
+  for (std::size_t t = 0; t < arrays.cells.types.size(); ++t) {
     CellType type{};
-    if (!cell_type_of(types[t], type)) {
-      BFSI_REQUIRE(element_tags[t].empty(),
-                   core::InputError(
-                       fmt::format("{}: element type {} is not supported (linear elements only)", source, types[t])));
+    if (!cell_type_of(arrays.cells.types[t], type)) {
+      check_block(arrays.cells, t, -1);
+      BFSI_REQUIRE(arrays.cells.tags[t].empty(),
+                   core::InputError(fmt::format("{}: element {} has type {}, which is not supported (linear "
+                                                "elements only)",
+                                                source, arrays.cells.tags[t].front(), arrays.cells.types[t])));
       continue;
     }
     const auto nn = static_cast<std::size_t>(n_nodes(type));
-    for (std::size_t e = 0; e < element_tags[t].size(); ++e) {
+    check_block(arrays.cells, t, static_cast<int>(nn));
+    for (std::size_t e = 0; e < arrays.cells.tags[t].size(); ++e) {
+      const std::size_t element = arrays.cells.tags[t][e];
       local.clear();
-      for (std::size_t k = 0; k < nn; ++k) local.push_back(node_index(element_nodes[t][e * nn + k]));
+      for (std::size_t k = 0; k < nn; ++k) local.push_back(node_index(arrays.cells.nodes[t][e * nn + k], element));
       data.add_cell(type, local);
+      data.cell_tags.push_back(element);
     }
   }
 
-  gmsh::vectorpair groups;
-  gmsh::model::getPhysicalGroups(groups, dim - 1);
-  for (const auto& [gdim, gtag] : groups) {
-    std::string name;
-    gmsh::model::getPhysicalName(gdim, gtag, name);
-    if (name.empty()) name = fmt::format("patch_{}", gtag);
-    const Index patch = data.patch_id(name);
-    std::vector<int> entities;
-    gmsh::model::getEntitiesForPhysicalGroup(gdim, gtag, entities);
-    for (int entity : entities) {
-      std::vector<int> btypes;
-      std::vector<std::vector<std::size_t>> btags, bnodes;
-      gmsh::model::mesh::getElements(btypes, btags, bnodes, gdim, entity);
-      for (std::size_t t = 0; t < btypes.size(); ++t) {
-        const int nn = nodes_of_gmsh_type(btypes[t]);
-        if (nn < 0) continue;
-        for (std::size_t e = 0; e < btags[t].size(); ++e) {
+  for (const GmshGroup& group : arrays.groups) {
+    const Index patch = data.patch_id(group.name.empty() ? fmt::format("patch_{}", group.tag) : group.name);
+    for (const GmshElements& block : group.entities) {
+      for (std::size_t t = 0; t < block.types.size(); ++t) {
+        // Only faces of the cells: lines in 2D, triangles and quadrilaterals in 3D.
+        const int type = block.types[t];
+        const bool face = arrays.dim == 2 ? type == 1 : (type == 2 || type == 3);
+        check_block(block, t, face ? nodes_of_gmsh_type(type) : -1);
+        if (!face) continue;
+        const auto nn = static_cast<std::size_t>(nodes_of_gmsh_type(type));
+        for (std::size_t e = 0; e < block.tags[t].size(); ++e) {
           local.clear();
-          bool known = true;
-          for (int k = 0; k < nn; ++k) {
-            const std::size_t tag = bnodes[t][e * static_cast<std::size_t>(nn) + static_cast<std::size_t>(k)];
-            if (tag > max_tag || index_of[tag] < 0)
-              known = false;
-            else
-              local.push_back(index_of[tag]);
+          for (std::size_t k = 0; k < nn; ++k) {
+            const std::size_t tag = block.nodes[t][e * nn + k];
+            const auto it = index_of.find(tag);
+            BFSI_REQUIRE(it != index_of.end(),
+                         core::InputError(fmt::format("{}: element {} of patch '{}' is on node {}, which no cell "
+                                                      "uses: it is no face of the mesh",
+                                                      source, block.tags[t][e], data.patch_names[patch], tag)));
+            local.push_back(it->second);
           }
-          if (known) data.add_boundary_face(patch, local);
+          data.add_boundary_face(patch, local);
+          data.bface_tags.push_back(block.tags[t][e]);
         }
       }
     }
   }
 
-  for (std::size_t tag = 1; tag <= max_tag; ++tag) {
-    const Index idx = index_of[tag];
-    if (idx < 0) continue;
-    const std::size_t k = position_of[tag];
-    data.nodes[static_cast<std::size_t>(idx)] = Vector3(coords[3 * k], coords[3 * k + 1], coords[3 * k + 2]);
+  data.nodes.resize(position_of_index.size());
+  for (std::size_t i = 0; i < position_of_index.size(); ++i) {
+    const std::size_t k = position_of_index[i];
+    data.nodes[i] = Vector3(arrays.coords[3 * k], arrays.coords[3 * k + 1], arrays.coords[3 * k + 2]);
   }
-  if (dim == 2) {
+  if (data.dim == 2) {
     for (Vector3& x : data.nodes) {
       BFSI_REQUIRE(std::abs(x.z() - data.nodes.front().z()) < 1e-12 * (1.0 + std::abs(x.x()) + std::abs(x.y())),
                    core::InputError(fmt::format("{}: a 2D mesh must lie in a plane z = const", source)));
@@ -238,6 +273,37 @@ MeshData extract_model(const std::string& source) {
     }
   }
   return data;
+}
+
+/// Copies the current Gmsh model's mesh into MeshData; `source` names it in errors.
+MeshData extract_model(const std::string& source) {
+  GmshArrays arrays;
+  std::vector<double> parametric;
+  gmsh::model::mesh::getNodes(arrays.node_tags, arrays.coords, parametric, -1, -1, false, false);
+  BFSI_REQUIRE(!arrays.node_tags.empty(), core::InputError(fmt::format("{}: the mesh has no nodes", source)));
+  for (int d = 3; d >= 2 && arrays.dim == 0; --d) {
+    GmshElements& cells = arrays.cells;
+    gmsh::model::mesh::getElements(cells.types, cells.tags, cells.nodes, d, -1);
+    for (const auto& tags : cells.tags) {
+      if (!tags.empty()) arrays.dim = d;
+    }
+  }
+  BFSI_REQUIRE(arrays.dim > 0, core::InputError(fmt::format("{}: no 2D or 3D elements", source)));
+
+  gmsh::vectorpair groups;
+  gmsh::model::getPhysicalGroups(groups, arrays.dim - 1);
+  for (const auto& [gdim, gtag] : groups) {
+    GmshGroup& group = arrays.groups.emplace_back();
+    group.tag = gtag;
+    gmsh::model::getPhysicalName(gdim, gtag, group.name);
+    std::vector<int> entities;
+    gmsh::model::getEntitiesForPhysicalGroup(gdim, gtag, entities);
+    for (int entity : entities) {
+      GmshElements& block = group.entities.emplace_back();
+      gmsh::model::mesh::getElements(block.types, block.tags, block.nodes, gdim, entity);
+    }
+  }
+  return mesh_from_gmsh(arrays, source);
 }
 
 void write_model(const std::filesystem::path& write_to) {

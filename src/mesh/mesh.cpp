@@ -36,6 +36,41 @@ FaceKey make_key(std::span<const Index> nodes) {
   return key;
 }
 
+/// "(0.5, 0.25)" in 2D, "(0.5, 0.25, 1)" in 3D: where a cell or face sits, for errors.
+std::string position(const std::vector<Vector3>& nodes, std::span<const Index> of, int dim) {
+  Vector3 mean = Vector3::Zero();
+  for (Index v : of) mean += nodes[static_cast<std::size_t>(v)];
+  mean /= static_cast<double>(std::max<std::size_t>(1, of.size()));
+  return dim == 2 ? fmt::format("({:.6g}, {:.6g})", mean.x(), mean.y())
+                  : fmt::format("({:.6g}, {:.6g}, {:.6g})", mean.x(), mean.y(), mean.z());
+}
+
+std::string prefix(const std::string& source) {
+  return source.empty() ? std::string() : source + ": ";
+}
+
+/// The name of a cell or boundary face: its element tag in the mesh file if known, else its index.
+std::string element_name(const std::vector<std::size_t>& tags, std::size_t n, Index i, const char* fallback) {
+  return tags.size() == n ? fmt::format("element {}", tags[static_cast<std::size_t>(i)])
+                          : fmt::format("{} {}", fallback, i);
+}
+
+/// True if a node appears twice in `nodes` (a handful: no allocation).
+bool has_repeated_node(std::span<const Index> nodes) {
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    for (std::size_t j = i + 1; j < nodes.size(); ++j) {
+      if (nodes[i] == nodes[j]) return true;
+    }
+  }
+  return false;
+}
+
+/// True if two lists of distinct nodes hold the same nodes.
+bool same_node_set(std::span<const Index> a, std::span<const Index> b) {
+  return a.size() == b.size() &&
+         std::all_of(a.begin(), a.end(), [&](Index v) { return std::find(b.begin(), b.end(), v) != b.end(); });
+}
+
 }  // namespace
 
 std::string to_string(CellType type) {
@@ -126,18 +161,34 @@ Index MeshData::patch_id(const std::string& name) {
   return static_cast<Index>(patch_names.size() - 1);
 }
 
-Mesh::Mesh(const MeshData& data) : dim_(data.dim), nodes_(data.nodes), cell_types_(data.cell_types) {
-  BFSI_REQUIRE(dim_ == 2 || dim_ == 3, core::InputError(fmt::format("mesh dimension {} is not 2 or 3", dim_)));
-  BFSI_REQUIRE(!cell_types_.empty(), core::InputError("the mesh has no cells"));
+Mesh::Mesh(const MeshData& data)
+    : dim_(data.dim), source_(data.source), nodes_(data.nodes), cell_types_(data.cell_types) {
+  const std::string where = prefix(source_);
+  BFSI_REQUIRE(dim_ == 2 || dim_ == 3, core::InputError(fmt::format("{}mesh dimension {} is not 2 or 3", where, dim_)));
+  BFSI_REQUIRE(!cell_types_.empty(), core::InputError(fmt::format("{}the mesh has no cells", where)));
+  BFSI_REQUIRE(data.cell_offsets.size() == cell_types_.size() + 1 &&
+                   static_cast<std::size_t>(data.cell_offsets.back()) == data.cell_nodes.size(),
+               core::LogicError("Mesh: cell_offsets do not match cell_types and cell_nodes"));
   cell_offsets_ = data.cell_offsets;
   cell_nodes_ = data.cell_nodes;
-  for (CellType type : cell_types_) {
-    BFSI_REQUIRE(dimension(type) == dim_,
-                 core::InputError(fmt::format("a {} in a {}D mesh: mixed dimensions", to_string(type), dim_)));
-  }
-  for (Index v : cell_nodes_) {
-    BFSI_REQUIRE(v >= 0 && v < n_nodes(),
-                 core::InputError(fmt::format("a cell refers to node {} of {}", v, n_nodes())));
+  if (data.cell_tags.size() == cell_types_.size()) cell_tags_ = data.cell_tags;
+  for (Index c = 0; c < n_cells(); ++c) {
+    const CellType type = cell_type(c);
+    const auto first = static_cast<std::size_t>(cell_offsets_[static_cast<std::size_t>(c)]);
+    const auto last = static_cast<std::size_t>(cell_offsets_[static_cast<std::size_t>(c) + 1]);
+    BFSI_REQUIRE(last - first == static_cast<std::size_t>(mesh::n_nodes(type)),
+                 core::LogicError(fmt::format("Mesh: a {} with {} nodes", to_string(type), last - first)));
+    const auto name = [&] { return element_name(cell_tags_, cell_types_.size(), c, "cell"); };
+    BFSI_REQUIRE(dimension(type) == dim_, core::InputError(fmt::format("{}{} is a {} in a {}D mesh: mixed dimensions",
+                                                                       where, name(), to_string(type), dim_)));
+    for (std::size_t k = first; k < last; ++k) {
+      const Index v = cell_nodes_[k];
+      BFSI_REQUIRE(v >= 0 && v < n_nodes(), core::InputError(fmt::format("{}{} ({}) is on node {} of {}", where, name(),
+                                                                         to_string(type), v, n_nodes())));
+    }
+    BFSI_REQUIRE(!has_repeated_node(cell_nodes(c)),
+                 core::InputError(
+                     fmt::format("{}: a node appears twice among its nodes: degenerate element", describe_cell(c))));
   }
 
   // Match the faces of the cells: the first cell that lists a face owns it.
@@ -150,6 +201,9 @@ Mesh::Mesh(const MeshData& data) : dim_(data.dim), nodes_(data.nodes), cell_type
   std::unordered_map<FaceKey, Index, FaceKeyHash> seen;
   seen.reserve(static_cast<std::size_t>(n_cells()) * 4);
   std::vector<Index> face_vertices;
+  const auto same_nodes = [&](Index a, Index b) {
+    return cell_type(a) == cell_type(b) && same_node_set(cell_nodes(a), cell_nodes(b));
+  };
   for (Index c = 0; c < n_cells(); ++c) {
     const auto cn = cell_nodes(c);
     for (const auto& lf : local_faces(cell_type(c))) {
@@ -159,22 +213,65 @@ Mesh::Mesh(const MeshData& data) : dim_(data.dim), nodes_(data.nodes), cell_type
       auto [it, inserted] = seen.try_emplace(key, static_cast<Index>(raw.size()));
       if (inserted) {
         raw.push_back({c, -1, face_vertices});
-      } else {
-        RawFace& face = raw[static_cast<std::size_t>(it->second)];
-        BFSI_REQUIRE(face.neighbour < 0 && face.owner != c,
-                     core::InputError(fmt::format("face with nodes {} is shared by more than two cells (cell {})",
-                                                  fmt::join(face_vertices, " "), c)));
-        face.neighbour = c;
+        continue;
       }
+      RawFace& face = raw[static_cast<std::size_t>(it->second)];
+      for (Index other : {face.owner, face.neighbour}) {
+        BFSI_REQUIRE(other < 0 || !same_nodes(other, c),
+                     core::InputError(fmt::format("{}: the same nodes as {}: duplicate element", describe_cell(c),
+                                                  element_name(cell_tags_, cell_types_.size(), other, "cell"))));
+      }
+      BFSI_REQUIRE(face.neighbour < 0,
+                   core::InputError(
+                       fmt::format("{}: its face at {} is also a face of {} and {}: more than two cells on one face "
+                                   "(overlapping elements)",
+                                   describe_cell(c), position(nodes_, face_vertices, dim_),
+                                   element_name(cell_tags_, cell_types_.size(), face.owner, "cell"),
+                                   element_name(cell_tags_, cell_types_.size(), face.neighbour, "cell"))));
+      face.neighbour = c;
     }
   }
 
-  // Boundary faces take the patch of the boundary element with the same nodes.
+  // Boundary faces take the patch of the boundary element with the same nodes; a boundary element
+  // must be a boundary face of the cells, and of one patch only.
   std::unordered_map<FaceKey, Index, FaceKeyHash> labelled;
+  BFSI_REQUIRE(data.bface_offsets.size() == data.bface_patch.size() + 1,
+               core::LogicError("Mesh: bface_offsets do not match bface_patch"));
   for (std::size_t b = 0; b + 1 < data.bface_offsets.size(); ++b) {
     const auto first = static_cast<std::size_t>(data.bface_offsets[b]);
     const auto last = static_cast<std::size_t>(data.bface_offsets[b + 1]);
-    labelled[make_key(std::span<const Index>(data.bface_nodes).subspan(first, last - first))] = data.bface_patch[b];
+    const auto face = std::span<const Index>(data.bface_nodes).subspan(first, last - first);
+    const Index patch = data.bface_patch[b];
+    BFSI_REQUIRE(
+        patch >= 0 && static_cast<std::size_t>(patch) < data.patch_names.size(),
+        core::LogicError(fmt::format("Mesh: boundary face {} of patch {} of {}", b, patch, data.patch_names.size())));
+    const auto name = [&] {
+      return fmt::format("{}{} of patch '{}'", where,
+                         element_name(data.bface_tags, data.bface_patch.size(), static_cast<Index>(b), "boundary face"),
+                         data.patch_names[static_cast<std::size_t>(patch)]);
+    };
+    const auto at = [&] { return position(nodes_, face, dim_); };
+    for (Index v : face) {
+      BFSI_REQUIRE(v >= 0 && v < n_nodes(),
+                   core::InputError(fmt::format("{} is on node {} of {}", name(), v, n_nodes())));
+    }
+    const bool face_sized = dim_ == 2 ? face.size() == 2 : (face.size() == 3 || face.size() == 4);
+    BFSI_REQUIRE(face_sized,
+                 core::InputError(fmt::format("{} has {} nodes: not a face of a {}D mesh", name(), face.size(), dim_)));
+    const FaceKey key = make_key(face);
+    const auto match = seen.find(key);
+    BFSI_REQUIRE(match != seen.end(),
+                 core::InputError(fmt::format("{}, at {}, is no face of any cell: unmatched face", name(), at())));
+    const RawFace& cell_face = raw[static_cast<std::size_t>(match->second)];
+    BFSI_REQUIRE(
+        cell_face.neighbour < 0,
+        core::InputError(fmt::format("{}, at {}, lies between {} and {}: an interior face, not on the boundary", name(),
+                                     at(), element_name(cell_tags_, cell_types_.size(), cell_face.owner, "cell"),
+                                     element_name(cell_tags_, cell_types_.size(), cell_face.neighbour, "cell"))));
+    const auto [it, inserted] = labelled.try_emplace(key, patch);
+    BFSI_REQUIRE(inserted || it->second == patch,
+                 core::InputError(fmt::format("{}, at {}, is also in patch '{}': a face belongs to one patch", name(),
+                                              at(), data.patch_names[static_cast<std::size_t>(it->second)])));
   }
   std::vector<std::string> patch_names = data.patch_names;
   Index unassigned = -1;
@@ -203,7 +300,11 @@ Mesh::Mesh(const MeshData& data) : dim_(data.dim), nodes_(data.nodes), cell_type
   if (unassigned >= 0) {
     const auto n =
         std::count_if(boundary.begin(), boundary.end(), [&](const auto& p) { return p.first == unassigned; });
-    core::logger("mesh")->warn("{} boundary faces belong to no named patch: they form patch 'unassigned'", n);
+    const auto first =
+        std::find_if(boundary.begin(), boundary.end(), [&](const auto& p) { return p.first == unassigned; });
+    core::logger("mesh")->warn(
+        "{}{} boundary faces belong to no named patch, the first at {}: they form patch 'unassigned'", where, n,
+        position(nodes_, raw[static_cast<std::size_t>(first->second)].nodes, dim_));
   }
 
   n_interior_ = static_cast<Index>(interior.size());
@@ -252,6 +353,30 @@ Mesh::Mesh(const MeshData& data) : dim_(data.dim), nodes_(data.nodes), cell_type
     }
   }
   compute_metrics();
+
+  // A cell folded over its neighbour (an inverted element) lies on the same side of their shared
+  // face as the neighbour: the face, pointing out of the owner, then points into both cells.
+  for (Index f = 0; f < n_interior_; ++f) {
+    const auto fn = face_nodes(f);
+    Vector3 face_mean = Vector3::Zero();
+    for (Index v : fn) face_mean += nodes_[static_cast<std::size_t>(v)];
+    face_mean /= static_cast<double>(fn.size());
+    Vector3 cell_mean = Vector3::Zero();
+    const auto cn = cell_nodes(neighbour(f));
+    for (Index v : cn) cell_mean += nodes_[static_cast<std::size_t>(v)];
+    cell_mean /= static_cast<double>(cn.size());
+    BFSI_REQUIRE(face_area(f).dot(cell_mean - face_mean) > 0.0,
+                 core::InputError(fmt::format(
+                     "{}: it lies on the same side of its face at {} as {}, which shares the face: inverted (folded) "
+                     "or overlapping element",
+                     describe_cell(neighbour(f)), position(nodes_, fn, dim_),
+                     element_name(cell_tags_, cell_types_.size(), owner(f), "cell"))));
+  }
+}
+
+std::string Mesh::describe_cell(Index c) const {
+  return fmt::format("{}{} ({} at {})", prefix(source_), element_name(cell_tags_, cell_types_.size(), c, "cell"),
+                     to_string(cell_type(c)), position(nodes_, cell_nodes(c), dim_));
 }
 
 std::span<const Index> Mesh::cell_nodes(Index c) const {
@@ -390,8 +515,8 @@ void Mesh::compute_metrics() {
       volume += sub;
       moment += sub * (x0 + d / (d + 1.0) * (face_centre_[f] - x0));
     }
-    BFSI_REQUIRE(volume > 0.0, core::InputError(fmt::format("cell {} ({}) has volume {} <= 0: inverted or degenerate",
-                                                            c, to_string(cell_type(c)), volume)));
+    BFSI_REQUIRE(volume > 0.0, core::InputError(fmt::format("{}: volume {} <= 0: inverted or degenerate element",
+                                                            describe_cell(c), volume)));
     cell_volume_[static_cast<std::size_t>(c)] = volume;
     cell_centre_[static_cast<std::size_t>(c)] = moment / volume;
   }

@@ -36,6 +36,10 @@ struct MeshData {
   std::vector<Index> bface_offsets{0};  ///< CSR into bface_nodes
   std::vector<Index> bface_nodes;
   std::vector<Index> bface_patch;
+  /// Element tags of the cells and boundary faces in the mesh file (empty for generated meshes): the
+  /// errors about a cell or face name its tag when they are given for every one.
+  std::vector<std::size_t> cell_tags, bface_tags;
+  std::string source;  ///< the mesh file, for errors ("" for a generated mesh)
 
   Index n_cells() const { return static_cast<Index>(cell_types.size()); }
   void add_cell(CellType type, std::span<const Index> nodes_of_cell);
@@ -56,8 +60,12 @@ struct Patch {
 /// "volumes" areas (per unit depth), so that one code path serves both dimensions.
 class Mesh {
  public:
-  /// Builds connectivity and metrics; throws core::InputError for a broken mesh (non-manifold faces,
-  /// negative volumes).
+  /// Builds connectivity and metrics. Throws core::InputError, in one line naming the element (its
+  /// tag in the mesh file, type and position), for a broken mesh: a cell on a node that does not
+  /// exist, a degenerate cell (a node twice, or no volume), duplicate cells, a face of more than two
+  /// cells, an inverted cell (folded over its neighbour), and a boundary element of a patch that is no
+  /// boundary face of the cells (unmatched) or is in two patches. Boundary faces in no patch form
+  /// the patch "unassigned", with a warning naming the first.
   explicit Mesh(const MeshData& data);
 
   int dim() const { return dim_; }
@@ -100,8 +108,12 @@ class Mesh {
 
  private:
   void compute_metrics();
+  /// "fuzz.msh: element 12 (triangle at (0.5, 0.25))", or "cell 3 (...)" without element tags.
+  std::string describe_cell(Index c) const;
 
   int dim_ = 2;
+  std::string source_;
+  std::vector<std::size_t> cell_tags_;
   std::vector<Vector3> nodes_;
   std::vector<CellType> cell_types_;
   std::vector<Index> cell_offsets_, cell_nodes_;
