@@ -78,4 +78,4 @@ write("prism_pyramid", encode(3, cube + [(0.5, 0.5, 1.5)],
 # Hostile: a duplicate triangle, a triangle with a repeated node, an inverted (folded) pair.
 write("duplicate_triangle", encode(2, sq, [(TRI, [[0, 1, 2], [0, 1, 2], [0, 2, 3]])], []))
 write("degenerate_triangle", encode(2, sq, [(TRI, [[0, 1, 1], [0, 2, 3]])], []))
-write("folded_pair", encode(2, sq + [(0.5, -0.5, 0)], [(TRI, [[0, 1, 2], [0, 1, 4]])], []))
+write("folded_pair", encode(2, sq + [(0.5, 0.25, 0)], [(TRI, [[0, 1, 2], [0, 1, 4]])], []))

@@ -9,6 +9,8 @@ packages=(
   libplplot-dev plplot-driver-cairo
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format clang-tidy
+  # the fuzz build (scripts/fuzz.sh): clang, libFuzzer and the sanitizer runtimes, OpenMP for clang
+  clang libclang-rt-14-dev libomp-14-dev ccache
 )
 
 missing=()

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the dependencies, checks the formatting, builds bfsi (release, warnings as errors), runs the unit and
-# verification tests, then one sanitizer pass (debug, AddressSanitizer + UBSan) over the unit tests.
-# Usage: scripts/test.sh [--no-sanitize]
+# verification tests, fuzzes each reader of hostile input for 10 s (scripts/fuzz.sh: clang, libFuzzer),
+# then one sanitizer pass (debug, AddressSanitizer + UBSan) over the unit tests.
+# Usage: scripts/test.sh [--no-sanitize] [--no-fuzz]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs="${BFSI_JOBS:-$(nproc)}"
@@ -17,7 +18,12 @@ cmake --build --preset release -j "$jobs"
 echo "== unit and verification tests (release)"
 ctest --preset release -j "$jobs"
 
-if [ "${1:-}" != "--no-sanitize" ]; then
+if [[ " $* " != *" --no-fuzz "* ]]; then
+  echo "== fuzzing (libFuzzer, 10 s per harness)"
+  bash scripts/fuzz.sh 10
+fi
+
+if [[ " $* " != *" --no-sanitize "* ]]; then
   echo "== sanitizer build (debug, ASan + UBSan)"
   cmake --preset debug -DBFSI_BUILD_TESTS=ON
   cmake --build --preset debug -j "$jobs"

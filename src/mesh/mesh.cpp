@@ -302,9 +302,17 @@ Mesh::Mesh(const MeshData& data)
         std::count_if(boundary.begin(), boundary.end(), [&](const auto& p) { return p.first == unassigned; });
     const auto first =
         std::find_if(boundary.begin(), boundary.end(), [&](const auto& p) { return p.first == unassigned; });
+    const RawFace& face = raw[static_cast<std::size_t>(first->second)];
+    // With named patches, a boundary face in none is a forgotten physical group or a face that does not
+    // match its neighbour's (a gap, a hanging node): either way a wall where none was meant.
+    BFSI_REQUIRE(data.patch_names.empty(),
+                 core::InputError(fmt::format("{}: its face at {} is on the boundary but in no patch ({} such "
+                                              "faces): a missing patch (physical group), or unmatched faces",
+                                              describe_cell(face.owner), position(nodes_, face.nodes, dim_), n)));
     core::logger("mesh")->warn(
-        "{}{} boundary faces belong to no named patch, the first at {}: they form patch 'unassigned'", where, n,
-        position(nodes_, raw[static_cast<std::size_t>(first->second)].nodes, dim_));
+        "{}the mesh has no patches: its {} boundary faces, the first at {}, form patch "
+        "'unassigned'",
+        where, n, position(nodes_, face.nodes, dim_));
   }
 
   n_interior_ = static_cast<Index>(interior.size());

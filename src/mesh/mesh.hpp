@@ -64,8 +64,9 @@ class Mesh {
   /// tag in the mesh file, type and position), for a broken mesh: a cell on a node that does not
   /// exist, a degenerate cell (a node twice, or no volume), duplicate cells, a face of more than two
   /// cells, an inverted cell (folded over its neighbour), and a boundary element of a patch that is no
-  /// boundary face of the cells (unmatched) or is in two patches. Boundary faces in no patch form
-  /// the patch "unassigned", with a warning naming the first.
+  /// boundary face of the cells (unmatched) or is in two patches, and a boundary face in no patch
+  /// (unmatched faces, a missing patch). Only a mesh without any patch has its boundary faces form
+  /// the patch "unassigned", with a warning.
   explicit Mesh(const MeshData& data);
 
   int dim() const { return dim_; }
