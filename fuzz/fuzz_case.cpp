@@ -1,6 +1,7 @@
 // Fuzzes the case-file reader (io::Schema::load_text with the simulation-case schema) and its --set
-// overrides, taken from the input's lines "#set key=value" (comments to TOML). A case that loads
-// must load again from its resolved TOML to the same values: case.resolved.toml repeats the run.
+// overrides: the input is TOML, then optionally a line "--set" and one override key=value per line
+// (any bytes, as a shell passes them). A case that loads must load again from its resolved TOML to
+// the same values: case.resolved.toml repeats the run.
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -24,11 +25,13 @@ std::string body_of(const std::string& resolved) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const io::Schema schema = sim::case_schema();
-  const std::string text = fuzz::as_text(data, size);
+  std::string text = fuzz::as_text(data, size);
   std::vector<std::string> overrides;
-  std::istringstream lines(text);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.rfind("#set ", 0) == 0) overrides.push_back(line.substr(5));
+  const auto marker = text.find("\n--set\n");
+  if (marker != std::string::npos) {
+    std::istringstream lines(text.substr(marker + 7));
+    for (std::string line; std::getline(lines, line);) overrides.push_back(line);
+    text.resize(marker + 1);
   }
   return fuzz::run_one([&] {
     const io::Case loaded = schema.load_text(text, "fuzz.toml", overrides);

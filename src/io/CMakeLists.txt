@@ -1,3 +1,3 @@
 bfsi_add_library(io
-  SOURCES schema.cpp files.cpp run_folder.cpp
+  SOURCES schema.cpp files.cpp run_folder.cpp utf8.cpp
   DEPS bfsi_core tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/strings.hpp"
+#include "io/utf8.hpp"
 
 namespace bfsi::io {
 
@@ -140,6 +141,8 @@ CsvTable CsvTable::parse(const std::string& text, const std::string& source) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const std::string trimmed = core::trim(line);
     if (trimmed.empty() || trimmed[0] == '#') continue;
+    // Column names and cells go into JSON (--json, summary files), which holds only UTF-8.
+    if (!is_utf8(line)) throw core::InputError(fmt::format("{}:{}: not UTF-8 text", source, number));
     auto fields = split_record(line, fmt::format("{}:{}", source, number));
     if (table.header_.empty()) {
       for (const auto& name : fields) {

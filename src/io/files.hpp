@@ -41,7 +41,7 @@ class CsvWriter {
 /// A table read from a CSV file: a header row and cells kept as text, with numeric access.
 class CsvTable {
  public:
-  /// Parses a CSV file with a header (comma separated; '#' lines are comments; quotes allowed).
+  /// Parses a CSV file with a header (comma separated; '#' lines are comments; quotes allowed; UTF-8).
   /// Throws core::InputError naming the file, the line and what is wrong.
   static CsvTable read(const std::filesystem::path& path);
   static CsvTable parse(const std::string& text, const std::string& source);

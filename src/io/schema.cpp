@@ -17,6 +17,7 @@
 
 #include "core/error.hpp"
 #include "core/strings.hpp"
+#include "io/utf8.hpp"
 
 namespace bfsi::io {
 
@@ -514,6 +515,8 @@ Case Schema::load_text(const std::string& text, const std::string& source,
         throw InputError(fmt::format("{}: '{}' is not a valid {}; allowed: {}", origin, raw, to_string(spec->type),
                                      with_unit(*spec)));
       }
+      // A bare word is taken as the string itself; TOML holds only UTF-8 (case.resolved.toml re-reads it).
+      if (!is_utf8(raw)) throw InputError(fmt::format("{}: not UTF-8 text", origin));
       parsed.insert_or_assign("value", raw);
     }
     const toml::node* node = parsed.get("value");

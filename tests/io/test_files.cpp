@@ -66,6 +66,23 @@ TEST(CsvTable, ParsesQuotesCommentsAndReportsBadCells) {
   EXPECT_EQ(CsvTable::parse(table.to_csv(), "again").cell(0, 0), "a, b");
 }
 
+TEST(CsvTable, RejectsTextThatIsNotUtf8) {
+  // Found by fuzz/fuzz_csv: a column name with byte 0xFF made `bfsi doe analyze --json` die in the JSON
+  // writer (nlohmann::json type_error 316) instead of naming the line.
+  try {
+    (void)CsvTable::parse("# \xff in a comment is ignored\nx,y,\xff\xffz\n1,2,3\n", "runs.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "runs.csv:2: not UTF-8 text");
+  }
+  EXPECT_EQ(CsvTable::parse("x,\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80\n1,2\n", "runs.csv").header().back(),
+            "\xc3\xa9\xe2\x82\xac\xf0\x9f\x98\x80");  // e acute, euro sign, an emoji
+  for (const char* bad : {"caf\xe9", "\xc3", "\xc0\xaf", "\xed\xa0\x80", "\xf4\x90\x80\x80"}) {
+    // Latin-1, cut short, overlong '/', a surrogate, above U+10FFFF
+    EXPECT_THROW((void)CsvTable::parse(std::string("x,") + bad + "\n", "runs.csv"), core::InputError) << bad;
+  }
+}
+
 TEST(Json, WritesAndReadsBack) {
   const auto path = scratch("doc.json");
   write_json(path, {{"a", 1.5}, {"b", "text"}});

@@ -98,6 +98,23 @@ TEST(Schema, OverridesAreTypedBySchema) {
   EXPECT_NE(error_of("strip.modes = 3\n", {"strip.length"}).find("expected key=value"), std::string::npos);
 }
 
+TEST(Schema, OverrideOfAStringMustBeUtf8) {
+  // A bare word given to --set is taken as a string; a byte that is not UTF-8 made the resolved case
+  // (case.resolved.toml) unreadable and would break the JSON of the run.
+  Schema schema;
+  schema.add_string("case.name", "").doc("Name");
+  const std::vector<std::string> bad = {"case.name=caf\xe9"};
+  try {
+    (void)schema.load_text("case.name = \"a\"\n", "case.toml", bad);
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not UTF-8 text"), std::string::npos) << e.what();
+  }
+  const std::vector<std::string> good = {"case.name=caf\xc3\xa9"};
+  const Case c = schema.load_text("case.name = \"a\"\n", "case.toml", good);
+  EXPECT_EQ(schema.load_text(c.to_toml(), "resolved.toml").string("case.name"), "caf\xc3\xa9");
+}
+
 TEST(Schema, TableArraysValidateEachTable) {
   const Case c = test_schema().load_text("[[factor]]\nname = \"L\"\nlow = 0.36\n[[factor]]\nname = \"W\"\n", "c.toml");
   ASSERT_EQ(c.tables("factor").size(), 2u);

@@ -93,8 +93,8 @@ TEST(MeshErrors, ValidSquareHasNone) {
 
 TEST(MeshErrors, RepeatedNodeIsADegenerateElement) {
   GmshArrays a = two_triangles();
-  a.cells = triangles({{1, 2, 3}, {1, 3, 3}});
-  expect_contains(error_of(a), {"square.msh: element 12 (triangle at (", "degenerate element"});
+  a.cells = triangles({{1, 2, 3}, {1, 3, 4}, {1, 4, 4}});
+  expect_contains(error_of(a), {"square.msh: element 13 (triangle at (0, 0.666667))", "degenerate element"});
 }
 
 TEST(MeshErrors, ZeroAreaIsADegenerateElement) {
