@@ -113,12 +113,13 @@ TEST(FvSolver, RejectsAnInvalidElement) {
     if ((data.nodes[v] - Vector3(0.5, 0.5, 0.0)).norm() < 1e-12) centre = v;
   }
   data.nodes[centre] += Vector3(0.6, 0.0, 0.0);
-  const mesh::Mesh m(data);
   try {
+    // The mesh names the folded element itself now; the solver's check stays for meshes that move.
+    const mesh::Mesh m(data);
     Solver solver(m, farfield_settings(2));
     FAIL() << "an inverted mesh was accepted";
   } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not a closed, positive element"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("inverted (folded) or overlapping element"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(Solver(distorted_box(2, mesh::CellType::quadrilateral, 4), farfield_settings(2)));
 }
