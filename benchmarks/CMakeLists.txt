@@ -5,4 +5,5 @@ foreach(source IN LISTS bench_sources)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE bfsi_options bfsi_cli benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE BFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} bfsi_gmsh_module)  # opened at run time by the mesh generators
 endforeach()

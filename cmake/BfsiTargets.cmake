@@ -41,6 +41,10 @@ function(bfsi_add_test name)
   target_link_libraries(${name} PRIVATE bfsi_options ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE BFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              BFSI_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # A test that meshes opens the Gmsh module at run time: build it with the test.
+  if(TARGET bfsi_gmsh_module)
+    add_dependencies(${name} bfsi_gmsh_module)
+  endif()
   # One label per executable: gtest_discover_tests cannot pass a list (use "validation-quick" for a
   # short validation test that CI runs, matched by both -L validation and -L quick).
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}

@@ -12,3 +12,4 @@ foreach(layer IN LISTS BFSI_LAYERS)
 endforeach()
 add_executable(bfsi main.cpp)
 target_link_libraries(bfsi PRIVATE bfsi_cli)
+add_dependencies(bfsi bfsi_gmsh_module)  # the module is found beside the executable

@@ -11,7 +11,10 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "mesh/gmsh_io.hpp"
 #include "mesh/mesh.hpp"
+#include "mesh/plate_meshes.hpp"
+#include "mesh/remesh.hpp"
 
 namespace bfsi::mesh::detail {
 
@@ -61,3 +64,19 @@ void write_model(const std::filesystem::path& write_to);
 int physical(int dim, const std::vector<int>& tags, const std::string& name);
 
 }  // namespace bfsi::mesh::detail
+
+/// The module's implementations of the Gmsh functions of the mesh API (mesh/gmsh_module.hpp), which
+/// forward to them through the module's table.
+namespace bfsi::mesh::gmsh_backend {
+
+MeshData read_msh(const std::filesystem::path& file);
+MeshData generate_box(const BoxSpec& spec, const std::filesystem::path& write_to);
+MeshData generate_channel_cylinder(const ChannelCylinderSpec& spec, const std::filesystem::path& write_to);
+MeshData generate_naca0012(const AirfoilSpec& spec, const std::filesystem::path& write_to);
+void write_msh_extruded(const MeshData& data, double thickness, const std::filesystem::path& file);
+MeshData generate_square_flap(const SquareFlapSpec& spec, const std::filesystem::path& write_to);
+MeshData generate_turek_hron(const TurekHronSpec& spec, const std::filesystem::path& write_to);
+MeshData generate_capsule_strip(const CapsuleStripSpec& spec, const std::filesystem::path& write_to);
+MeshData remesh(const Mesh& current, const RemeshOptions& options);
+
+}  // namespace bfsi::mesh::gmsh_backend

@@ -13,7 +13,6 @@
 #include <map>
 #include <mutex>
 #include <numbers>
-#include <random>
 #include <set>
 
 #include "core/error.hpp"
@@ -258,6 +257,8 @@ int physical(int dim, const std::vector<int>& tags, const std::string& name) {
 
 using namespace detail;
 
+namespace gmsh_backend {
+
 MeshData read_msh(const std::filesystem::path& file) {
   BFSI_REQUIRE(std::filesystem::exists(file), core::InputError(fmt::format("{}: mesh file not found", file.string())));
   GmshSession session;
@@ -463,11 +464,6 @@ void write_msh_extruded(const MeshData& data, double thickness, const std::files
   });
 }
 
-double naca0012_half_thickness(double x) {
-  return 0.594689181 * (0.298222773 * std::sqrt(x) - 0.127125232 * x - 0.357907906 * x * x + 0.291984971 * x * x * x -
-                        0.105174606 * x * x * x * x);
-}
-
 MeshData generate_naca0012(const AirfoilSpec& spec, const std::filesystem::path& write_to) {
   BFSI_REQUIRE(spec.farfield_radius > 2.0, core::InputError("naca0012: the far field must be more than 2 chords away"));
   BFSI_REQUIRE(spec.profile_points >= 20, core::InputError("naca0012: profile_points must be at least 20"));
@@ -544,15 +540,6 @@ MeshData generate_naca0012(const AirfoilSpec& spec, const std::filesystem::path&
   return data;
 }
 
-void jitter_interior_nodes(MeshData& data, double amplitude, unsigned seed) {
-  std::vector<char> on_boundary(data.nodes.size(), 0);
-  for (Index v : data.bface_nodes) on_boundary[static_cast<std::size_t>(v)] = 1;
-  std::mt19937 generator(seed);
-  std::uniform_real_distribution<double> offset(-amplitude, amplitude);
-  for (std::size_t v = 0; v < data.nodes.size(); ++v) {
-    if (on_boundary[v]) continue;
-    for (int k = 0; k < data.dim; ++k) data.nodes[v][k] += offset(generator);
-  }
-}
+}  // namespace gmsh_backend
 
 }  // namespace bfsi::mesh

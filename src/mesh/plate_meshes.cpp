@@ -123,6 +123,8 @@ std::pair<std::vector<int>, std::vector<int>> polyline(const std::vector<std::ar
 
 }  // namespace
 
+namespace gmsh_backend {
+
 MeshData generate_square_flap(const SquareFlapSpec& s, const std::filesystem::path& write_to) {
   check_options(s.mesh, "square_flap");
   BFSI_REQUIRE(s.side > 0 && s.flap_length > 0 && s.flap_thickness > 0 && s.flap_thickness < s.side,
@@ -238,5 +240,7 @@ MeshData generate_capsule_strip(const CapsuleStripSpec& s, const std::filesystem
   });
   return data;
 }
+
+}  // namespace gmsh_backend
 
 }  // namespace bfsi::mesh

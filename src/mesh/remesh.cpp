@@ -4,7 +4,6 @@
 #include <fmt/format.h>
 #include <gmsh.h>
 
-#include <bit>
 #include <cmath>
 #include <map>
 #include <unordered_map>
@@ -94,21 +93,6 @@ int size_view(const Mesh& m, const std::vector<double>& size) {
 
 }  // namespace
 
-std::vector<double> node_sizes(const Mesh& m) {
-  BFSI_REQUIRE(m.dim() == 2, core::InputError("re-meshing: only 2D meshes are supported"));
-  std::vector<double> sum(std::size_t(m.n_nodes()), 0.0);
-  std::vector<int> count(std::size_t(m.n_nodes()), 0);
-  for (Index f = 0; f < m.n_faces(); ++f) {  // in 2D the faces are the edges
-    const double length = m.face_area_magnitude(f);
-    for (const Index v : m.face_nodes(f)) {
-      sum[std::size_t(v)] += length;
-      ++count[std::size_t(v)];
-    }
-  }
-  for (std::size_t v = 0; v < sum.size(); ++v) sum[v] = count[v] > 0 ? sum[v] / count[v] : 0.0;
-  return sum;
-}
-
 namespace {
 
 /// One Gmsh meshing of the region inside `loops` with the node sizes `size` as the background field.
@@ -175,6 +159,8 @@ MeshData mesh_inside(const Mesh& m, const std::vector<std::vector<Edge>>& loops,
 
 }  // namespace
 
+namespace gmsh_backend {
+
 MeshData remesh(const Mesh& m, const RemeshOptions& options) {
   BFSI_REQUIRE(m.dim() == 2, core::InputError("re-meshing: only 2D meshes are supported"));
   BFSI_REQUIRE(options.size_factor > 0.0, core::InputError("re-meshing: the size factor must be positive"));
@@ -201,28 +187,6 @@ MeshData remesh(const Mesh& m, const RemeshOptions& options) {
   return data;
 }
 
-std::vector<Index> match_nodes(const Mesh& from, const Mesh& to) {
-  struct Key {
-    std::uint64_t x, y, z;
-    bool operator==(const Key&) const = default;
-  };
-  struct Hash {
-    std::size_t operator()(const Key& k) const {
-      return std::hash<std::uint64_t>{}(k.x * 0x9E3779B97F4A7C15ULL ^ (k.y + 0x632BE59BD9B4E019ULL) ^ (k.z << 1));
-    }
-  };
-  const auto key = [](const Vector3& p) {
-    return Key{std::bit_cast<std::uint64_t>(p.x() + 0.0), std::bit_cast<std::uint64_t>(p.y() + 0.0),
-               std::bit_cast<std::uint64_t>(p.z() + 0.0)};
-  };
-  std::unordered_map<Key, Index, Hash> at;
-  for (Index v = 0; v < to.n_nodes(); ++v) at.emplace(key(to.nodes()[std::size_t(v)]), v);
-  std::vector<Index> out(std::size_t(from.n_nodes()), -1);
-  for (Index v = 0; v < from.n_nodes(); ++v) {
-    const auto hit = at.find(key(from.nodes()[std::size_t(v)]));
-    if (hit != at.end()) out[std::size_t(v)] = hit->second;
-  }
-  return out;
-}
+}  // namespace gmsh_backend
 
 }  // namespace bfsi::mesh
