@@ -181,8 +181,11 @@ int DualTimeBdf2::step(Discretisation& problem, double t, double dt, DualTimeWar
   if (bdf.c != 0.0) physical.u_previous = levels_.previous;
   problem.begin_physical_step(physical);
   struct EndPhysicalStep {  // also when the step throws
-    Discretisation& problem;
+    explicit EndPhysicalStep(Discretisation& p) : problem(p) {}
+    EndPhysicalStep(const EndPhysicalStep&) = delete;
+    EndPhysicalStep& operator=(const EndPhysicalStep&) = delete;
     ~EndPhysicalStep() { problem.end_physical_step(); }
+    Discretisation& problem;
   };
   std::optional<EndPhysicalStep> physical_scope{std::in_place, problem};
   // A density residual at round-off of the free-stream mass flux per unit volume, or of rho / dt (the
