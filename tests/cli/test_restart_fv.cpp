@@ -41,13 +41,14 @@ std::string slurp(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST(RestartFv, CapsuleWithStripIsBitwise) {
-  const auto dir = scratch("capsule");
-  const std::string base = "run " + kCase + kShort;
-  ASSERT_EQ(run(dir, base + " --set simulation.end_time=0.004 --out " + (dir / "full").string()).code, 0)
+/// `base` run to `end` in one go (dir/full) and to `half`, then restarted to `end` (dir/split): the same
+/// history, coupling statistics and responses, bitwise.
+void expect_split_equals_whole(const fs::path& dir, const std::string& base, const std::string& half,
+                               const std::string& end) {
+  ASSERT_EQ(run(dir, base + " --set simulation.end_time=" + end + " --out " + (dir / "full").string()).code, 0)
       << slurp(dir / "stderr.txt");
-  ASSERT_EQ(run(dir, base + " --set simulation.end_time=0.002 --out " + (dir / "split").string()).code, 0);
-  const Result rest = run(dir, base + " --set simulation.end_time=0.004 --restart " + (dir / "split").string());
+  ASSERT_EQ(run(dir, base + " --set simulation.end_time=" + half + " --out " + (dir / "split").string()).code, 0);
+  const Result rest = run(dir, base + " --set simulation.end_time=" + end + " --restart " + (dir / "split").string());
   ASSERT_EQ(rest.code, 0) << rest.err;
   for (const char* file : {"history.csv", "coupling.csv"}) {
     EXPECT_TRUE(slurp(dir / "full" / file) == slurp(dir / "split" / file)) << file;
@@ -56,6 +57,12 @@ TEST(RestartFv, CapsuleWithStripIsBitwise) {
     return nlohmann::json::parse(slurp(f / "summary.json"))["responses"];
   };
   EXPECT_EQ(responses(dir / "full").dump(), responses(dir / "split").dump());
+}
+
+TEST(RestartFv, CapsuleWithStripIsBitwise) {
+  const auto dir = scratch("capsule");
+  const std::string base = "run " + kCase + kShort;
+  expect_split_equals_whole(dir, base, "0.002", "0.004");
   EXPECT_TRUE(fs::exists(dir / "split" / "fields" / "flow.pvd"));
 }
 
@@ -68,18 +75,7 @@ TEST(RestartFv, FlapBehindASquareIsBitwise) {
       " --set mesh.square_flap.plate_size=0.0012 --set mesh.square_flap.body_size=0.002"
       " --set fluid.fv.time.max_iterations=60 --set fluid.fv.time.first_order_iterations=60"
       " --set simulation.flow_fields=0 --set simulation.snapshots=0 --set simulation.analysis_start=0";
-  ASSERT_EQ(run(dir, base + " --set simulation.end_time=0.016 --out " + (dir / "full").string()).code, 0)
-      << slurp(dir / "stderr.txt");
-  ASSERT_EQ(run(dir, base + " --set simulation.end_time=0.008 --out " + (dir / "split").string()).code, 0);
-  const Result rest = run(dir, base + " --set simulation.end_time=0.016 --restart " + (dir / "split").string());
-  ASSERT_EQ(rest.code, 0) << rest.err;
-  for (const char* file : {"history.csv", "coupling.csv"}) {
-    EXPECT_TRUE(slurp(dir / "full" / file) == slurp(dir / "split" / file)) << file;
-  }
-  const auto responses = [](const fs::path& f) {
-    return nlohmann::json::parse(slurp(f / "summary.json"))["responses"];
-  };
-  EXPECT_EQ(responses(dir / "full").dump(), responses(dir / "split").dump());
+  expect_split_equals_whole(dir, base, "0.008", "0.016");
 }
 
 TEST(RestartFv, ARemeshedRunIsRefused) {
