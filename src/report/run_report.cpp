@@ -57,6 +57,20 @@ std::string number_rows(const nlohmann::json& object) {
 
 }  // namespace
 
+namespace {
+
+/// Appends the plots drawn and the files line to `page` and writes it as report.md, atomically.
+std::filesystem::path finish_report(const std::filesystem::path& run_folder, std::string page,
+                                    const std::vector<std::string>& drawn, const std::string& files) {
+  for (const auto& name : drawn) page += fmt::format("![{0}](plots/{0}.png)\n\n", name);
+  page += files;
+  const auto path = run_folder / "report.md";
+  io::write_atomic(path, page);
+  return path;
+}
+
+}  // namespace
+
 std::filesystem::path write_run_report(const std::filesystem::path& run_folder) {
   const auto plots = run_folder / "plots";
   std::vector<std::string> drawn;
@@ -107,13 +121,9 @@ std::filesystem::path write_run_report(const std::filesystem::path& run_folder) 
       page += "| response | value |\n|---|---|\n" + number_rows(summary["responses"]) + "\n";
     }
   }
-  for (const auto& name : drawn) page += fmt::format("![{0}](plots/{0}.png)\n\n", name);
-  page +=
-      "Files: `case.resolved.toml` (re-run with `bfsi run case.resolved.toml`), `history.csv`, `summary.json`, "
-      "`log.txt`.\n";
-  const auto path = run_folder / "report.md";
-  io::write_atomic(path, page);
-  return path;
+  return finish_report(run_folder, page, drawn,
+                       "Files: `case.resolved.toml` (re-run with `bfsi run case.resolved.toml`), `history.csv`, "
+                       "`summary.json`, `log.txt`.\n");
 }
 
 std::filesystem::path write_flow_report(const std::filesystem::path& run_folder) {
@@ -159,13 +169,9 @@ std::filesystem::path write_flow_report(const std::filesystem::path& run_folder)
     page += fmt::format("Finite-volume flow run, status **{}**.\n\n", summary.value("status", "?"));
     page += "| quantity | value |\n|---|---|\n" + number_rows(summary) + "\n";
   }
-  for (const auto& name : drawn) page += fmt::format("![{0}](plots/{0}.png)\n\n", name);
-  page +=
-      "Files: `case.resolved.toml`, `history.csv`, `summary.json`, `log.txt`; the flow fields in `fields/flow.pvd` "
-      "(ParaView).\n";
-  const auto path = run_folder / "report.md";
-  io::write_atomic(path, page);
-  return path;
+  return finish_report(run_folder, page, drawn,
+                       "Files: `case.resolved.toml`, `history.csv`, `summary.json`, `log.txt`; the flow fields in "
+                       "`fields/flow.pvd` (ParaView).\n");
 }
 
 void write_overlay(const std::vector<std::filesystem::path>& run_folders, const std::vector<std::string>& labels,
