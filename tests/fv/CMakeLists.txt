@@ -16,7 +16,7 @@ bfsi_add_test(test_fv_ale
   DEPS bfsi_fluid
   LABELS verification)
 bfsi_add_test(test_fv_urans
-  SOURCES test_urans.cpp
+  SOURCES test_urans.cpp test_turbulence_convection.cpp
   DEPS bfsi_fluid
   LABELS verification)
 bfsi_add_test(test_fv_naca_short

@@ -97,7 +97,7 @@ void Discretisation::evaluate(double t, int order) {
     turbulence_->prepare(state_, turbulence_gradients_);
   }
   spatial_->evaluate(state_, t, order, residual_);
-  if (turbulence_) turbulence_->assemble(state_, spatial_->mass_fluxes(), residual_.values);
+  if (turbulence_) turbulence_->assemble(state_, spatial_->mass_fluxes(), residual_.values, order);
   loads_valid_ = true;
 }
 

@@ -134,6 +134,12 @@ void declare_schema(io::Schema& schema) {
   schema.add_integer("fluid.fv.turbulence.sweeps", 2)
       .range(1, 100)
       .doc("Symmetric Gauss-Seidel sweeps of the implicit turbulence update per pseudo-time iteration");
+  schema.add_integer("fluid.fv.turbulence.order", 1)
+      .range(1, 2)
+      .doc(
+          "Convection of k and omega / epsilon: 1 upwind; 2 linear reconstruction from the upwind cell, limited "
+          "to its neighbours' range, as a deferred correction that keeps k, omega and epsilon positive (only "
+          "while the flow runs at second order: not in its first_order_iterations)");
 
   schema.section("fluid.fv.gas", "Ideal gas and Sutherland viscosity.");
   schema.add_real("fluid.fv.gas.gamma", 1.4).range(1.01, 3.0).unit("-").doc("Ratio of specific heats");
@@ -309,6 +315,7 @@ Settings settings_from_case(const io::Case& config) {
   s.turbulence.viscosity_ratio = config.real("fluid.fv.turbulence.viscosity_ratio");
   s.turbulence.prandtl = config.real("fluid.fv.turbulence.prandtl");
   s.turbulence.sweeps = static_cast<int>(config.integer("fluid.fv.turbulence.sweeps"));
+  s.turbulence.order = static_cast<int>(config.integer("fluid.fv.turbulence.order"));
   s.gas.gamma = config.real("fluid.fv.gas.gamma");
   s.gas.gas_constant = config.real("fluid.fv.gas.gas_constant");
   s.gas.prandtl = config.real("fluid.fv.gas.prandtl");

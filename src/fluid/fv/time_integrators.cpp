@@ -40,6 +40,18 @@ void rk3_stage(Discretisation& problem, const std::vector<double>& u0, int stage
   problem.state_changed();
 }
 
+/// The rms over the cells of turbulence variable v's residual per unit volume.
+double turbulence_norm(const Discretisation& problem, int v) {
+  const mesh::Mesh& m = problem.mesh();
+  const ResidualValues& r = problem.residual().values;
+  double sum = 0.0;
+  for (Index c = 0; c < m.n_cells(); ++c) {
+    const double value = r(v, c) / m.cell_volume(c);
+    sum += value * value;
+  }
+  return std::sqrt(sum / static_cast<double>(m.n_cells()));
+}
+
 double spread(const std::vector<double>& v) {
   const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
   return *hi - *lo;
@@ -59,6 +71,26 @@ SteadyResult solve_steady(Discretisation& problem, double t, const Monitor& moni
   std::vector<double> lift, drag;  // the last coefficient_window iterations
   // A density residual at round-off of the free-stream mass flux per unit volume is converged.
   const double round_off = 1e-13 * inf[0] * (velocity(inf).norm() + sound_speed(inf, s.gas)) / s.reference_length;
+  // With a turbulence model, a density residual at round-off (a uniform stream, a fluid at rest) is converged
+  // only once the turbulence equations are too: each residual by `tolerance` from its largest of the first
+  // iterations, or at round-off of rho_inf phi_inf (|u| + c) / L.
+  const TurbulenceTransport* turbulence = problem.turbulence();
+  std::array<double, 2> turbulence_reference{}, turbulence_floor{};
+  if (turbulence != nullptr) {
+    const double rate = inf[0] * (velocity(inf).norm() + sound_speed(inf, s.gas)) / s.reference_length;
+    turbulence_floor = {1e-13 * rate * turbulence->freestream().k, 1e-13 * rate * turbulence->freestream_second()};
+  }
+  auto turbulence_converged = [&](int it) {
+    if (turbulence == nullptr) return true;
+    bool converged = true;
+    for (int v = 0; v < 2; ++v) {
+      const auto vi = static_cast<std::size_t>(v);
+      const double norm = turbulence_norm(problem, TurbulenceTransport::kK + v);
+      if (it < 10 || it == s.first_order_iterations) turbulence_reference[vi] = std::max(turbulence_reference[vi], norm);
+      converged = converged && (norm <= turbulence_floor[vi] || norm < s.tolerance * turbulence_reference[vi]);
+    }
+    return converged;
+  };
   int order = s.order;
   for (int it = 0; it < s.max_iterations; ++it) {
     order = it < s.first_order_iterations ? 1 : s.order;
@@ -66,6 +98,7 @@ SteadyResult solve_steady(Discretisation& problem, double t, const Monitor& moni
     const ResidualNorms norms = problem.residual_norms();
     problem.check_finite(norms, it, t);
     if (it < 10 || it == s.first_order_iterations) reference = std::max(reference, norms.density());
+    const bool turbulence_done = turbulence_converged(it);
     if (norms.density() > kDivergenceFactor * reference) {
       throw core::RuntimeError(fmt::format(
           "fv: diverged at iteration {}: the density residual {:.3g} is more than {:g} times its start-up value "
@@ -82,7 +115,7 @@ SteadyResult solve_steady(Discretisation& problem, double t, const Monitor& moni
     }
     // A turbulent run starts impulsively from the free stream: its density residual is at round-off in
     // the first iteration, while the walls' momentum residual is not.
-    const bool at_round_off = norms.density() <= round_off && (it > 0 || !s.turbulence.enabled());
+    const bool at_round_off = norms.density() <= round_off && (it > 0 || !s.turbulence.enabled()) && turbulence_done;
     if (at_round_off || (it >= s.first_order_iterations && result.residual_drop < s.tolerance)) {
       result.converged = true;
       break;

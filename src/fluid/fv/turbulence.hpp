@@ -31,6 +31,9 @@ struct TurbulenceSettings {
   double viscosity_ratio = 0.01;  ///< free-stream mu_t / mu: omega = rho k / (ratio mu), epsilon = C_mu k omega
   double prandtl = 0.9;           ///< turbulent Prandtl number Pr_t of the turbulent heat flux
   int sweeps = 2;                 ///< symmetric Gauss-Seidel sweeps of the implicit turbulence update
+  /// Convection of k and omega / epsilon: 1 upwind; 2 limited linear reconstruction from the upwind cell
+  /// (deferred correction, taken only while the flow itself runs at second order).
+  int order = 1;
   bool enabled() const { return model != TurbulenceModel::none; }
   int n_vars() const { return enabled() ? 2 : 0; }
 };

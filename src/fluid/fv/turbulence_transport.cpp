@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <cstdint>
 
 #include "core/error.hpp"
 
@@ -47,10 +48,13 @@ TurbulenceTransport::TurbulenceTransport(const mesh::Mesh& mesh, const Settings&
     wall_y_star_.assign(wall_mu_.size(), 0.0);
     wall_epsilon_factor_.assign(nc, 0.0);
   }
-  compute_geometry();
+  outflow_.assign(static_cast<std::size_t>(mesh.n_boundary_faces()), 0);
   mu_t_.assign(nc, 0.0);
   f1_.assign(nc, 1.0);
   for (int v = 0; v < 2; ++v) {
+    grad_[v].assign(nc, Vector3::Zero());
+    psi_[v].assign(nc, 1.0);
+    correction_[v].assign(nc, 0.0);
     source_[v].assign(nc, 0.0);
     rate_[v].assign(nc, 0.0);
     old_[v].assign(nc, 0.0);
@@ -58,34 +62,12 @@ TurbulenceTransport::TurbulenceTransport(const mesh::Mesh& mesh, const Settings&
     rhs_[v].assign(nc, 0.0);
     owner_row_[v].assign(nf, 0.0);
     neighbour_row_[v].assign(nf, 0.0);
-  }
-}
-
-void TurbulenceTransport::compute_geometry() {
-  const auto nc = static_cast<std::size_t>(mesh_.n_cells());
-  // Weighted (1/|d|^2) least squares over the face neighbours and the boundary face centres.
-  lsq_inverse_.assign(nc, Matrix3::Zero());
-  std::vector<Matrix3> normal(nc, Matrix3::Zero());
-  for (Index f = 0; f < mesh_.n_faces(); ++f) {
-    const Index o = mesh_.owner(f), nb = mesh_.neighbour(f);
-    const Vector3 d = (nb >= 0 ? mesh_.cell_centre(nb) : mesh_.face_centre(f)) - mesh_.cell_centre(o);
-    const Matrix3 dd = d * d.transpose() / d.squaredNorm();
-    normal[static_cast<std::size_t>(o)] += dd;
-    if (nb >= 0) normal[static_cast<std::size_t>(nb)] += dd;
-  }
-  for (std::size_t c = 0; c < nc; ++c) {
-    if (mesh_.dim() == 2) {
-      normal[c].row(2).setZero();
-      normal[c].col(2).setZero();
-      normal[c](2, 2) = 1.0;
-    }
-    lsq_inverse_[c] = normal[c].inverse();
+    diffusion_area_[v].assign(nf, 0.0);
   }
 }
 
 void TurbulenceTransport::mesh_moved() {
   wall_.update();
-  compute_geometry();
 }
 
 Index TurbulenceTransport::begin_physical_step(const PhysicalStep& step) {
@@ -230,45 +212,188 @@ void TurbulenceTransport::prepare_k_epsilon(const FlowState& state, const Gradie
   }
 }
 
+TurbulenceTransport::BoundaryValue TurbulenceTransport::boundary_value(Index f, const FlowState& state) const {
+  const BoundaryType t = boundaries_.type(f);
+  if (is_no_slip(t)) {
+    // SST: k = 0 and Menter's omega_w; k-epsilon's wall function: no k flux (zero gradient), epsilon fixed in the
+    // cell.
+    if (k_epsilon()) return {BoundaryValue::zero_gradient, {}};
+    return {BoundaryValue::prescribed, Eigen::Vector2d(0.0, wall_omega(f, state))};
+  }
+  // A far-field or inflow face carries the free stream in; where the flow leaves (at the last assemble()), the
+  // fluxes take the cell's own values, and the face is no data for the gradient.
+  const bool leaves = outflow_[static_cast<std::size_t>(f - mesh_.n_interior_faces())] != 0;
+  if (takes_freestream(t) && !leaves) return {BoundaryValue::prescribed, Eigen::Vector2d(inf_.k, inf_second_)};
+  if (takes_freestream(t) || t == BoundaryType::outflow_pressure) return {BoundaryValue::outflow, {}};
+  return {BoundaryValue::zero_gradient, {}};  // symmetry, slip walls
+}
+
+namespace {
+
+/// The limiter's threshold epsilon relative to the cell's value: variations of k, omega or epsilon up to a few
+/// per cent of the local value are reconstructed unlimited (positivity does not rest on the limiter).
+constexpr double kLimiterThreshold = 0.05;
+
+/// Venkatakrishnan's smooth limiter of the reconstructed increment d (non-zero) against the room to the bound,
+/// room = bound - phi_c (of the sign of d or zero): with y = room / d, (y^2 + 2y) / (y^2 + y + 2) for
+/// epsilon = 0, about y for small y (the face value stays inside the bound), 1 at y = 2 (a linear profile on a
+/// uniform stencil), below 1 and tending to it for large y. With epsilon > 0 increments well below epsilon
+/// are not limited (Venkatakrishnan's threshold), so that the limiter leaves smooth fields alone as the mesh
+/// is refined and a small variation in flat data (room = 0: a cell with nothing downstream, at an outflow)
+/// does not switch the reconstruction off and lock itself in.
+double smooth_limiter(double room, double d, double epsilon2) {
+  return (room * room + 2.0 * d * room + epsilon2) / (room * room + 2.0 * d * d + d * room + epsilon2);
+}
+
+}  // namespace
+
+void TurbulenceTransport::compute_gradients(const FlowState& state, bool limit) {
+  const PrimitiveValues& w = state.primitive();
+  const Index nc = mesh_.n_cells();
+  const bool two_d = mesh_.dim() == 2;
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (Index c = 0; c < nc; ++c) {
+    const auto i = static_cast<std::size_t>(c);
+    const double phi[2] = {w(kK, c), w(kOmega, c)};
+    const Vector3& xc = mesh_.cell_centre(c);
+    Vector3 b[2] = {Vector3::Zero(), Vector3::Zero()};
+    // The weighted (1/|d|^2) least-squares matrix of the face neighbours and the boundary data, and the same with
+    // the outflow faces as zero-gradient faces (for a cell that has too few faces without them).
+    Matrix3 normal = Matrix3::Zero(), outflow_normal = Matrix3::Zero();
+    std::uint32_t outflow_faces = 0;  // bit k: the cell's face k is an outflow face
+    // The bounds of the reconstruction: the neighbours, and the mirror value 2 phi_b - phi_c (at the distance of a
+    // neighbour) of a prescribed boundary value; never below zero.
+    double lo[2] = {phi[0], phi[1]}, hi[2] = {phi[0], phi[1]};
+    const auto faces = mesh_.cell_faces(c);
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      const Index f = faces[k];
+      const Index o = mesh_.owner(f), nb = mesh_.neighbour(f);
+      Eigen::Vector2d q(phi[0], phi[1]), bound(phi[0], phi[1]);
+      Vector3 d;
+      if (nb >= 0) {
+        const Index j = o == c ? nb : o;
+        q = bound = Eigen::Vector2d(w(kK, j), w(kOmega, j));
+        d = mesh_.cell_centre(j) - xc;
+      } else {
+        const BoundaryValue bv = boundary_value(f, state);
+        const Vector3 n = mesh_.face_area(f) / mesh_.face_area_magnitude(f);
+        if (bv.kind == BoundaryValue::prescribed) {
+          // The value at the face centre.
+          q = bv.value;
+          bound = 2.0 * bv.value - Eigen::Vector2d(phi[0], phi[1]);
+          d = mesh_.face_centre(f) - xc;
+        } else {
+          // Zero gradient: the cell's own value at its mirror image in the face (a zero normal derivative,
+          // nothing along the face), whose weighted matrix term is n n^T.
+          d = 2.0 * (mesh_.face_centre(f) - xc).dot(n) * n;
+          if (bv.kind == BoundaryValue::outflow) {
+            if (k < 32) outflow_faces |= 1u << k;
+            outflow_normal += n * n.transpose();
+            continue;
+          }
+        }
+      }
+      const Vector3 wd = d / d.squaredNorm();
+      normal += wd * d.transpose();
+      for (int v = 0; v < 2; ++v) {
+        b[v] += wd * (q[v] - phi[v]);
+        lo[v] = std::min(lo[v], std::max(bound[v], 0.0));
+        hi[v] = std::max(hi[v], bound[v]);
+      }
+    }
+    auto invert = [two_d](Matrix3 m, Matrix3& inverse) {
+      if (two_d) {
+        m.row(2).setZero();
+        m.col(2).setZero();
+        m(2, 2) = 1.0;
+      }
+      bool invertible = false;
+      double determinant = 0.0;
+      m.computeInverseAndDetWithCheck(inverse, determinant, invertible, 1e-6);
+      return invertible;
+    };
+    Matrix3 inverse = Matrix3::Identity();
+    if (!invert(normal, inverse)) invert(normal + outflow_normal, inverse);
+    for (int v = 0; v < 2; ++v) {
+      grad_[v][i] = inverse * b[v];
+      if (!limit) continue;
+      // The outflow faces do not bound the reconstruction (the cell has nothing downstream there);
+      // convection_correction() keeps their face values non-negative.
+      double psi = 1.0;
+      for (std::size_t k = 0; k < faces.size(); ++k) {
+        if (k < 32 && (outflow_faces >> k & 1u) != 0) continue;
+        const double increment = grad_[v][i].dot(mesh_.face_centre(faces[k]) - xc);
+        const double epsilon2 = kLimiterThreshold * kLimiterThreshold * phi[v] * phi[v];
+        if (increment > 0.0) {
+          psi = std::min(psi, smooth_limiter(hi[v] - phi[v], increment, epsilon2));
+        } else if (increment < 0.0) {
+          psi = std::min(psi, smooth_limiter(lo[v] - phi[v], increment, epsilon2));
+        }
+      }
+      psi_[v][i] = psi;
+    }
+  }
+}
+
+void TurbulenceTransport::second_order_correction(const FlowState& state, std::span<const double> mass_flux) {
+  const Index nc = mesh_.n_cells();
+  // The reconstructed increment of face f from its upwind cell u.
+  const PrimitiveValues& w = state.primitive();
+  auto increment = [&](int v, Index u, Index f) {
+    const auto i = static_cast<std::size_t>(u);
+    const double d = psi_[v][i] * grad_[v][i].dot(mesh_.face_centre(f) - mesh_.cell_centre(u));
+    return std::max(d, -w(v == 0 ? kK : kOmega, u));  // a non-negative face value
+  };
+#pragma omp parallel for num_threads(threads_) schedule(static)
+  for (Index c = 0; c < nc; ++c) {
+    double sum[2] = {0.0, 0.0};
+    const auto faces = mesh_.cell_faces(c);
+    const auto signs = mesh_.cell_face_signs(c);
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+      const Index f = faces[k];
+      const double m = mass_flux[static_cast<std::size_t>(f)];  // owner -> neighbour
+      const double outflow = signs[k] > 0 ? m : -m;             // out of c
+      const Index nb = mesh_.neighbour(f);
+      Index upwind = -1;
+      if (nb >= 0) {
+        upwind = m > 0.0 ? mesh_.owner(f) : nb;
+      } else if (m > 0.0) {
+        upwind = c;  // an outflow boundary face; an inflow one takes its boundary value
+      }
+      if (upwind >= 0 && m != 0.0) {
+        for (int v = 0; v < 2; ++v) sum[v] += outflow * increment(v, upwind, f);
+      }
+      if (nb < 0) continue;
+      // Diffusion: the two-point difference (phi_j - phi_c) / (d . n) is the normal derivative only where d is
+      // along n. The rest of grad(phi)_f . n, with the mean of the two cells' gradients, is
+      // grad(phi)_f . (n - d / (d . n)) (n out of c, d from c to its neighbour).
+      const Index o = mesh_.owner(f);
+      const Vector3 unit = mesh_.face_area(f) / mesh_.face_area_magnitude(f);
+      const Vector3 d = mesh_.cell_centre(nb) - mesh_.cell_centre(o);
+      const Vector3 tangential = (unit - d / d.dot(unit)) * (signs[k] > 0 ? 1.0 : -1.0);
+      const auto fi = static_cast<std::size_t>(f);
+      for (int v = 0; v < 2; ++v) {
+        const Vector3 mean = 0.5 * (grad_[v][static_cast<std::size_t>(o)] + grad_[v][static_cast<std::size_t>(nb)]);
+        sum[v] -= diffusion_area_[v][fi] * mean.dot(tangential);
+      }
+    }
+    correction_[0][static_cast<std::size_t>(c)] = sum[0];
+    correction_[1][static_cast<std::size_t>(c)] = sum[1];
+  }
+}
+
 void TurbulenceTransport::prepare_sst(const FlowState& state, const GradientField& grad) {
   const PrimitiveValues& w = state.primitive();
   const Index nc = mesh_.n_cells();
-  // The boundary values of k and omega that the gradients see: zero and omega_w at walls, the free
-  // stream at far-field and inflow faces, the cell's own values elsewhere (zero-gradient).
-  auto boundary_values = [&](Index f, double k, double omega) {
-    const BoundaryType t = boundaries_.type(f);
-    if (is_no_slip(t)) return Eigen::Vector2d(0.0, wall_omega(f, state));
-    if (takes_freestream(t)) return Eigen::Vector2d(inf_.k, inf_.omega);
-    return Eigen::Vector2d(k, omega);
-  };
+  compute_gradients(state, settings_.order == 2);
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (Index c = 0; c < nc; ++c) {
     const auto i = static_cast<std::size_t>(c);
     const Primitive wc = w.flow(c);
     const double rho = wc[0], k = w(kK, c), omega = w(kOmega, c);
-    const Vector3& xc = mesh_.cell_centre(c);
-    Vector3 bk = Vector3::Zero(), bw = Vector3::Zero();
-    const auto faces = mesh_.cell_faces(c);
-    for (const Index f : faces) {
-      const Index o = mesh_.owner(f), nb = mesh_.neighbour(f);
-      Eigen::Vector2d q;
-      Vector3 d;
-      if (nb >= 0) {
-        const Index j = o == c ? nb : o;
-        q = Eigen::Vector2d(w(kK, j), w(kOmega, j));
-        d = mesh_.cell_centre(j) - xc;
-      } else {
-        q = boundary_values(f, k, omega);
-        d = mesh_.face_centre(f) - xc;
-      }
-      const Vector3 wd = d / d.squaredNorm();
-      bk += wd * (q[0] - k);
-      bw += wd * (q[1] - omega);
-    }
-    const Vector3 grad_k = lsq_inverse_[i] * bk, grad_omega = lsq_inverse_[i] * bw;
     const auto [shear, strain] = shear_of(grad, c);
     const double mu = viscosity(temperature(wc, gas_), gas_);
-    const double cross = grad_k.dot(grad_omega);
+    const double cross = grad_[0][i].dot(grad_[1][i]);
     const SstBlending blending = sst_blending(rho, k, omega, mu, wall_.distance(c), cross);
     const double mu_t = sst_eddy_viscosity(rho, k, omega, strain, blending.f2);
     const SstSources src = sst_sources(rho, k, omega, mu_t, shear, blending.f1, cross);
@@ -282,11 +407,15 @@ void TurbulenceTransport::prepare_sst(const FlowState& state, const GradientFiel
 }
 
 void TurbulenceTransport::assemble(const FlowState& state, std::span<const double> mass_flux,
-                                   ResidualValues& residual) {
+                                   ResidualValues& residual, int order) {
   const PrimitiveValues& w = state.primitive();
   const Index ni = mesh_.n_interior_faces(), nc = mesh_.n_cells();
   const SstConstants& sst = kSst;
   const bool ke = k_epsilon();
+  const bool second_order = settings_.order == 2 && order == 2;
+  for (Index f = ni; f < mesh_.n_faces(); ++f) {
+    outflow_[static_cast<std::size_t>(f - ni)] = mass_flux[static_cast<std::size_t>(f)] > 0.0 ? 1 : 0;
+  }
   auto mu_of = [&](Index c) { return viscosity(temperature(w.flow(c), gas_), gas_); };
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (Index f = 0; f < ni; ++f) {
@@ -305,7 +434,12 @@ void TurbulenceTransport::assemble(const FlowState& state, std::span<const doubl
     for (int v = 0; v < 2; ++v) {
       owner_row_[v][i] = std::max(-m, 0.0) + diffusion[v];
       neighbour_row_[v][i] = std::max(m, 0.0) + diffusion[v];
+      diffusion_area_[v][i] = diffusion[v] / geometric * mesh_.face_area_magnitude(f);
     }
+  }
+  if (second_order) {
+    if (ke) compute_gradients(state, true);  // sst: prepare() computed them
+    second_order_correction(state, mass_flux);
   }
 #pragma omp parallel for num_threads(threads_) schedule(static)
   for (Index c = 0; c < nc; ++c) {
@@ -359,6 +493,17 @@ void TurbulenceTransport::assemble(const FlowState& state, std::span<const doubl
       for (int v = 0; v < 2; ++v) {
         diag[v] += inflow;
         rhs[v] += inflow * value[v];
+      }
+    }
+    if (second_order) {
+      // The deferred correction by its sign: a net outflow D > 0 on the diagonal, D < 0 on the right side.
+      for (int v = 0; v < 2; ++v) {
+        const double d = correction_[v][i];
+        if (d > 0.0 && phi[v] > 0.0) {
+          diag[v] += d / phi[v];
+        } else if (d < 0.0) {
+          rhs[v] -= d;
+        }
       }
     }
     for (int v = 0; v < 2; ++v) {
