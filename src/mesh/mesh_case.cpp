@@ -10,6 +10,7 @@
 #include "mesh/flat_plate.hpp"
 #include "mesh/gmsh_io.hpp"
 #include "mesh/plate_meshes.hpp"
+#include "mesh/plot3d.hpp"
 
 namespace bfsi::mesh {
 
@@ -79,7 +80,11 @@ void declare_schema(io::Schema& schema) {
       .choices(
           {"box", "channel_cylinder", "naca0012", "square_flap", "turek_hron", "capsule_strip", "flat_plate", "file"})
       .doc("Where the mesh comes from: a generator or mesh.file");
-  schema.add_string("mesh.file", "").doc("Gmsh mesh file (.msh), relative to the case file; for source = file");
+  schema.add_string("mesh.file", "")
+      .doc(
+          "Mesh file, relative to the case file; for source = file: Gmsh (.msh), or a single-block 2D formatted "
+          "Plot3D grid (.p2dfmt, .x, .xyz, .p3d; e.g. the NASA TMR grids), whose cut points are merged and whose "
+          "block sides are the patches imin, imax, jmin, jmax");
   schema.add_string("mesh.write_msh", "")
       .doc("Also write the generated mesh here (.msh 2.2, e.g. for gmshToFoam); relative to the case file");
   schema.add_real("mesh.write_msh_extrude", 0.0)
@@ -220,7 +225,8 @@ MeshData build_mesh_data(const io::Case& config, const std::filesystem::path& wr
     const std::string& file = config.string("mesh.file");
     BFSI_REQUIRE(!file.empty(),
                  core::InputError(config.describe("mesh.file", "mesh.source = \"file\" needs mesh.file")));
-    return read_msh(relative_to_case(config, file));
+    const std::filesystem::path path = relative_to_case(config, file);
+    return is_plot3d_file(path) ? read_plot3d_2d(path) : read_msh(path);
   }
   if (source == "box") {
     BoxSpec spec;

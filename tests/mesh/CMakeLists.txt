@@ -1,5 +1,5 @@
 bfsi_add_test(test_mesh
-  SOURCES test_mesh.cpp test_flat_plate_mesh.cpp test_mesh_errors.cpp
+  SOURCES test_mesh.cpp test_flat_plate_mesh.cpp test_mesh_errors.cpp test_plot3d.cpp
   DEPS bfsi_mesh
   LABELS unit)
 

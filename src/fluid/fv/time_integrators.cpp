@@ -86,7 +86,8 @@ SteadyResult solve_steady(Discretisation& problem, double t, const Monitor& moni
     for (int v = 0; v < 2; ++v) {
       const auto vi = static_cast<std::size_t>(v);
       const double norm = turbulence_norm(problem, TurbulenceTransport::kK + v);
-      if (it < 10 || it == s.first_order_iterations) turbulence_reference[vi] = std::max(turbulence_reference[vi], norm);
+      if (it < 10 || it == s.first_order_iterations)
+        turbulence_reference[vi] = std::max(turbulence_reference[vi], norm);
       converged = converged && (norm <= turbulence_floor[vi] || norm < s.tolerance * turbulence_reference[vi]);
     }
     return converged;

@@ -406,8 +406,8 @@ void TurbulenceTransport::prepare_sst(const FlowState& state, const GradientFiel
   }
 }
 
-void TurbulenceTransport::assemble(const FlowState& state, std::span<const double> mass_flux,
-                                   ResidualValues& residual, int order) {
+void TurbulenceTransport::assemble(const FlowState& state, std::span<const double> mass_flux, ResidualValues& residual,
+                                   int order) {
   const PrimitiveValues& w = state.primitive();
   const Index ni = mesh_.n_interior_faces(), nc = mesh_.n_cells();
   const SstConstants& sst = kSst;

@@ -35,17 +35,16 @@ struct PhysicalStep {
 /// G = mu + sigma mu_t, destruction rates r >= 0 implicit, productions P >= 0 explicit). Its matrix is an
 /// M-matrix and its right side is non-negative, so each Gauss-Seidel sweep from non-negative values keeps
 /// k >= 0 and omega > 0: positivity by construction, no clipping.
-/// Second order (settings().order = 2) corrects the convection and the diffusion. Convection: the face value of phi is the upwind cell's phi_u +
-/// psi_u grad(phi)_u . (x_f - x_u), with least-squares gradients and psi_u <= 1 the smooth limiter
-/// (y^2 + 2y) / (y^2 + y + 2) of y = (max or min of the neighbours - phi_u) / (reconstructed increment),
-/// which keeps every face value inside its upwind cell's neighbourhood range. The correction it adds to
-/// cell c, D_c = sum_f m_f^out (phi_f - phi_f^upwind), is deferred: D_c > 0 enters the diagonal as
-/// D_c / phi_c and D_c < 0 the right side as -D_c (the frozen-coefficient split of a source by its sign),
-/// so that the matrix stays an M-matrix with a non-negative right side and the converged equations are
-/// the second-order ones. Diffusion: the two-point flux G |S| (phi_j - phi_c) / (d . n) is the normal
-/// derivative only on orthogonal faces; D_c also takes the rest, -G |S| grad(phi)_f . (n - d / (d . n)),
-/// with the mean of the two cells' gradients (without it, diffusion is inconsistent on non-orthogonal
-/// faces: on right triangles a field varying only along the faces gets a spurious flux across them).
+/// Second order (settings().order = 2) corrects the convection and the diffusion. Convection: the face value of phi is
+/// the upwind cell's phi_u + psi_u grad(phi)_u . (x_f - x_u), with least-squares gradients and psi_u <= 1 the smooth
+/// limiter (y^2 + 2y) / (y^2 + y + 2) of y = (max or min of the neighbours - phi_u) / (reconstructed increment), which
+/// keeps every face value inside its upwind cell's neighbourhood range. The correction it adds to cell c, D_c = sum_f
+/// m_f^out (phi_f - phi_f^upwind), is deferred: D_c > 0 enters the diagonal as D_c / phi_c and D_c < 0 the right side
+/// as -D_c (the frozen-coefficient split of a source by its sign), so that the matrix stays an M-matrix with a
+/// non-negative right side and the converged equations are the second-order ones. Diffusion: the two-point flux G |S|
+/// (phi_j - phi_c) / (d . n) is the normal derivative only on orthogonal faces; D_c also takes the rest, -G |S|
+/// grad(phi)_f . (n - d / (d . n)), with the mean of the two cells' gradients (without it, diffusion is inconsistent on
+/// non-orthogonal faces: on right triangles a field varying only along the faces gets a spurious flux across them).
 /// k-epsilon: G = mu + mu_t / sigma; in a cell next to a no-slip wall the wall face carries no k flux,
 /// P_k and epsilon of the k equation are the wall function's, and the epsilon row is replaced by
 /// epsilon_c = C_mu^(3/4) k_c^(3/2) / (kappa y) with the new k_c; the wall face passes the wall
@@ -136,10 +135,10 @@ class TurbulenceTransport {
   double inf_second_ = 0.0;
   WallDistance wall_;
   std::vector<double> mu_t_, f1_;
-  std::vector<double> source_[2], rate_[2];  ///< explicit production and implicit destruction rate per cell
-  std::vector<double> old_[2];               ///< k and omega per unit mass at assemble()
-  std::vector<char> outflow_;                ///< per boundary face: the flow left through it at the last assemble()
-  std::vector<Vector3> grad_[2];             ///< their least-squares gradients (compute_gradients)
+  std::vector<double> source_[2], rate_[2];     ///< explicit production and implicit destruction rate per cell
+  std::vector<double> old_[2];                  ///< k and omega per unit mass at assemble()
+  std::vector<char> outflow_;                   ///< per boundary face: the flow left through it at the last assemble()
+  std::vector<Vector3> grad_[2];                ///< their least-squares gradients (compute_gradients)
   std::vector<double> psi_[2], correction_[2];  ///< limiter and second-order correction D_c per cell
   // k-epsilon wall functions: per boundary face the wall viscosity (-1: none) and y*; per cell the factor
   // a of the fixed epsilon = a k^(3/2) (0: not a wall cell).
