@@ -1,4 +1,7 @@
 // Mesh generation and import through Gmsh's C++ API: .msh files and parametric verification geometries.
+// Every function here that needs Gmsh (read_msh, the generators, write_msh_extruded) runs in the Gmsh module
+// (libbfsi_gmsh.so, mesh/gmsh_module.hpp), opened on its first call: each throws core::RuntimeError, naming
+// the files tried, when the module cannot be loaded.
 #pragma once
 
 #include <array>
@@ -10,7 +13,8 @@ namespace bfsi::mesh {
 
 /// Reads a Gmsh mesh file (.msh, any version Gmsh reads). Cells are the elements of the highest
 /// dimension; boundary patches are the physical groups one dimension lower, by name.
-/// Throws core::InputError when the file cannot be read or holds no cells.
+/// Throws core::InputError when the file cannot be read or holds no cells, core::RuntimeError when the
+/// Gmsh module cannot be loaded.
 MeshData read_msh(const std::filesystem::path& file);
 
 /// A rectangle (2D) or a box (3D) of structured cells, patches xmin, xmax, ymin, ymax (, zmin, zmax).
@@ -49,7 +53,7 @@ struct AirfoilSpec {
 };
 
 /// Mesh generators. `write_to`, if not empty, also saves the Gmsh model there (.msh 2.2 for
-/// gmshToFoam when the extension is .msh).
+/// gmshToFoam when the extension is .msh). Throw core::RuntimeError when the Gmsh module cannot be loaded.
 MeshData generate_box(const BoxSpec& spec, const std::filesystem::path& write_to = {});
 MeshData generate_channel_cylinder(const ChannelCylinderSpec& spec, const std::filesystem::path& write_to = {});
 MeshData generate_naca0012(const AirfoilSpec& spec, const std::filesystem::path& write_to = {});
@@ -58,7 +62,8 @@ MeshData generate_naca0012(const AirfoilSpec& spec, const std::filesystem::path&
 /// deep in z, as .msh 2.2 for gmshToFoam: each triangle becomes a prism and each quadrilateral a
 /// hexahedron (nodes at z = 0 and z = thickness, positive volumes), each boundary edge a quadrilateral
 /// of its patch, both planes the patch frontAndBack and the cells the group fluid. The mesh itself is
-/// unchanged. Throws core::InputError for a 3D mesh or a thickness that is not positive.
+/// unchanged. Throws core::InputError for a 3D mesh or a thickness that is not positive, core::RuntimeError
+/// when the Gmsh module cannot be loaded.
 void write_msh_extruded(const MeshData& data, double thickness, const std::filesystem::path& file);
 
 /// Sharp-trailing-edge NACA 0012 half thickness at x in [0, 1] (NASA TMR definition).

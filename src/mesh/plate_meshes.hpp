@@ -1,5 +1,6 @@
 // Gmsh generators of the 2D fluid-structure geometries: a rigid body with a thin elastic plate behind it
-// (flap behind a square, Turek-Hron cylinder with its flag, the capsule section with its strip).
+// (flap behind a square, Turek-Hron cylinder with its flag, the capsule section with its strip). The
+// generators run in the Gmsh module (libbfsi_gmsh.so, mesh/gmsh_module.hpp), opened on their first call.
 #pragma once
 
 #include <filesystem>
@@ -58,7 +59,8 @@ struct CapsuleStripSpec {
 };
 
 /// The generators. `write_to`, if not empty, also saves the Gmsh model there. Throw core::InputError for
-/// a geometry that does not fit (plate thicker than the body, body outside the channel, ...).
+/// a geometry that does not fit (plate thicker than the body, body outside the channel, ...), and
+/// core::RuntimeError when the Gmsh module (libbfsi_gmsh.so) cannot be loaded.
 MeshData generate_square_flap(const SquareFlapSpec& spec, const std::filesystem::path& write_to = {});
 MeshData generate_turek_hron(const TurekHronSpec& spec, const std::filesystem::path& write_to = {});
 MeshData generate_capsule_strip(const CapsuleStripSpec& spec, const std::filesystem::path& write_to = {});

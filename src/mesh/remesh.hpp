@@ -26,7 +26,8 @@ std::vector<double> node_sizes(const Mesh& mesh);
 /// the current mesh as the background size field, scaled once more by the square root of the cell-count
 /// ratio if the first attempt misses the target count by more than 0.5 %. The region may have holes (bodies); it must
 /// be one piece. Throws core::InputError for a 3D mesh or a boundary that is not a set of closed loops, and
-/// core::RuntimeError when Gmsh fails or makes an invalid cell.
+/// core::RuntimeError when Gmsh fails or makes an invalid cell, or when the Gmsh module (libbfsi_gmsh.so,
+/// mesh/gmsh_module.hpp) cannot be loaded: remesh() runs in the module, opened on its first call.
 MeshData remesh(const Mesh& current, const RemeshOptions& options = {});
 
 /// For each node of `from`, the node of `to` at the same coordinates (bitwise), or -1 if none.
