@@ -130,7 +130,20 @@ CheckpointReader::CheckpointReader(std::filesystem::path path, std::string_view 
   in_.read(header, sizeof header);
   char expected[kMagicSize] = {};
   std::memcpy(expected, magic.data(), std::min(magic.size(), kMagicSize - 1));
-  if (!in_.good() || std::memcmp(header, expected, kMagicSize) != 0) fail(fmt::format("not {}", what));
+  if (!in_.good()) fail(fmt::format("not {}", what));
+  if (std::memcmp(header, expected, kMagicSize) != 0) {
+    // "kind-N": the same kind in another format version (an older or newer bfsi) says so.
+    const std::string found(header, strnlen(header, kMagicSize));
+    const std::string wanted(expected);
+    const auto dash = wanted.rfind('-');
+    if (dash != std::string::npos && found.size() > dash + 1 && found.compare(0, dash + 1, wanted, 0, dash + 1) == 0) {
+      fail(
+          fmt::format("{} in format {} (written by another version of bfsi); this bfsi reads format {}: it cannot be "
+                      "continued, run the case again from the start",
+                      what, found.substr(dash + 1), wanted.substr(dash + 1)));
+    }
+    fail(fmt::format("not {}", what));
+  }
   // The trailer: a file cut short (a write that never finished, a copy that failed) is refused whole,
   // before any of its records is believed.
   std::int64_t trailer = 0;

@@ -59,7 +59,9 @@ class CheckpointWriter {
 class CheckpointReader {
  public:
   /// Opens `path` and checks its magic and its trailer (a file cut short is refused at once); `what`
-  /// names the kind in the error ("a bfsi run checkpoint").
+  /// names the kind in the error ("a bfsi run checkpoint"). A magic "kind-N" is the format N of a kind:
+  /// a file of the same kind in another format is refused as such ("... in format 1 (written by another
+  /// version of bfsi); this bfsi reads format 2 ...").
   CheckpointReader(std::filesystem::path path, std::string_view magic, std::string_view what);
 
   std::int64_t integer();

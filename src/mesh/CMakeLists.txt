@@ -2,7 +2,7 @@
 # opened on first use (mesh/gmsh_module.hpp), so that a run without a mesh starts fast.
 bfsi_add_library(mesh
   SOURCES mesh.cpp quality.cpp gmsh_io_common.cpp gmsh_convert.cpp gmsh_module.cpp mesh_case.cpp rbf_deformation.cpp
-          motion_quality.cpp remap.cpp remesh_common.cpp flat_plate.cpp
+          motion_quality.cpp remap.cpp remesh_common.cpp flat_plate.cpp mesh_checkpoint.cpp
   DEPS bfsi_io ${CMAKE_DL_LIBS})
 # The module is built beside the bfsi executable, where the loader looks first; the build tree's
 # path is the fallback for the tests and benchmarks.

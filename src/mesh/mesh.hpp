@@ -107,6 +107,11 @@ class Mesh {
   /// Sum of the cell volumes.
   double total_volume() const;
 
+  /// The mesh file it was read from ("" for a generated mesh) and its cells' element tags there (empty
+  /// unless given for every cell): what its errors name.
+  const std::string& source() const { return source_; }
+  const std::vector<std::size_t>& cell_tags() const { return cell_tags_; }
+
  private:
   void compute_metrics();
   /// "fuzz.msh: element 12 (triangle at (0.5, 0.25))", or "cell 3 (...)" without element tags.

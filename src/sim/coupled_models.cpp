@@ -65,19 +65,13 @@ long CoupledModels::advance(double dt, long n_steps, const std::function<void(lo
 long CoupledModels::advance(double dt, long n_steps, const std::function<void(long, int)>& record,
                             const std::function<std::string(int)>& status, const std::string& name,
                             RunCheckpoints& checkpoints, RunState& state) {
-  checkpoints.set_refusal([this]() -> std::string {
-    if (remesh_count() == 0) return "";
-    return fmt::format(
-        "the finite-volume mesh was made again ({} re-meshings); a re-meshed run cannot be continued "
-        "(its new mesh is not in the checkpoint): run it again from the start",
-        remesh_count());
-  });
   const long first_step = checkpoints.restarting() ? checkpoints.restore(n_steps,
                                                                          [&](io::CheckpointReader& in) {
                                                                            load(in);
                                                                            state.load(in);
                                                                          })
                                                    : 0;
+  if (checkpoints.restarting()) restart_step_ = first_step;
   const RunCheckpoints::Save save = [&](io::CheckpointWriter& out) {
     this->save(out);
     state.save(out);
@@ -89,21 +83,44 @@ long CoupledModels::advance(double dt, long n_steps, const std::function<void(lo
 void CoupledModels::save(io::CheckpointWriter& out) const {
   out.tag("coupled models");
   scheme.save(out);
-  out.integer(next_field_);
+  // The series of frames as listed so far (those of a continued run that has written none yet: its
+  // checkpoint's): a restart lists them and goes on at an uninterrupted run's cadence.
+  if (geometry_) {
+    geometry_->save(out);
+  } else {
+    out.tag("geometry frames");
+    save_frames(out, restored_body_frames_);
+    save_frames(out, restored_strip_frames_);
+  }
+  out.tag("flow frames");
+  save_frames(out, fields_ ? fields_->frames() : restored_flow_frames_);
 }
 
 void CoupledModels::load(io::CheckpointReader& in) {
   in.read_tag("coupled models");
   scheme.load(in);
-  next_field_ = static_cast<long>(in.integer());
+  in.read_tag("geometry frames");
+  restored_body_frames_ = load_frames(in);
+  restored_strip_frames_ = load_frames(in);
+  in.read_tag("flow frames");
+  restored_flow_frames_ = load_frames(in);
 }
 
 void CoupledModels::write_fields(const io::RunFolder& folder, long step, long n_steps) {
-  if (!geometry_) geometry_ = std::make_unique<GeometrySeries>(geometry_output_, n_steps, folder.root() / "fields");
+  if (!geometry_) {
+    geometry_ = std::make_unique<GeometrySeries>(geometry_output_, n_steps, folder.root() / "fields");
+    if (restart_step_ >= 0) geometry_->resume(restored_body_frames_, restored_strip_frames_, restart_step_);
+  }
   geometry_->record(flying, step);
   const auto* fv = dynamic_cast<const fluid::fv::FvFluidModel*>(fluid_model.get());
-  if (fv == nullptr || n_fields_ <= 0 || (step < next_field_ && step != n_steps)) return;
-  if (!fields_) fields_ = std::make_unique<FieldSeries>(folder.root() / "fields");
+  if (fv == nullptr || n_fields_ <= 0) return;
+  // A continued run: its next frame is an uninterrupted run's (the cadence of its own n_steps).
+  if (!fields_ && restart_step_ >= 0) next_field_ = next_frame_after(restart_step_, n_steps, n_fields_);
+  if (step < next_field_ && step != n_steps) return;
+  if (!fields_) {
+    fields_ = std::make_unique<FieldSeries>(folder.root() / "fields");
+    if (restart_step_ >= 0) fields_->resume(restored_flow_frames_);
+  }
   fields_->add(fv->solver(), fmt::format("flow_{:06d}.vtu", step));
   while (next_field_ <= step) next_field_ += std::max<long>(1, n_steps / n_fields_);
 }

@@ -91,6 +91,8 @@ struct CoupledModels {
  private:
   long n_fields_ = 0;
   long next_field_ = 0;
+  long restart_step_ = -1;  ///< a continued run: the step of its checkpoint
+  SeriesFrames restored_body_frames_, restored_strip_frames_, restored_flow_frames_;  ///< its frames
   std::unique_ptr<FieldSeries> fields_;
   GeometryOutput geometry_output_;
   std::unique_ptr<GeometrySeries> geometry_;

@@ -18,6 +18,10 @@ class FieldSeries {
   /// Writes the solver's fields as `name` in the folder and rewrites flow.pvd and frames.csv.
   void add(const fluid::fv::Solver& solver, const std::string& name);
   std::size_t size() const { return frames_.size(); }
+  /// The frames listed, (time, file name) in order; resume() lists those of a checkpoint instead of
+  /// frames.csv's (which may list frames a killed run wrote after it).
+  const std::vector<std::pair<double, std::string>>& frames() const { return frames_; }
+  void resume(std::vector<std::pair<double, std::string>> frames) { frames_ = std::move(frames); }
 
  private:
   std::filesystem::path folder_;

@@ -125,8 +125,56 @@ std::vector<Vector2> body_outline(const GeometryOutput& output, const Vector2& c
   return corners;
 }
 
+void save_frames(io::CheckpointWriter& out, const SeriesFrames& frames) {
+  out.tag("frames");
+  out.integer(static_cast<std::int64_t>(frames.size()));
+  for (const auto& [t, name] : frames) {
+    out.real(t);
+    out.text(name);
+  }
+}
+
+SeriesFrames load_frames(io::CheckpointReader& in) {
+  in.read_tag("frames");
+  const std::int64_t n = in.integer();
+  if (n < 0 || n > 100000000) in.fail("the checkpoint is corrupt (a series of frames)");
+  SeriesFrames frames;
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double t = in.real();
+    frames.emplace_back(t, in.text());
+  }
+  return frames;
+}
+
+long next_frame_after(long step, long n_steps, long frames) {
+  const long every = std::max<long>(1, frames > 0 ? n_steps / frames : n_steps);
+  return (step / every + 1) * every;
+}
+
 GeometrySeries::GeometrySeries(GeometryOutput output, long n_steps, std::filesystem::path folder)
     : output_(output), n_steps_(n_steps), folder_(std::move(folder)) {}
+
+void GeometrySeries::save(io::CheckpointWriter& out) const {
+  out.tag("geometry frames");
+  save_frames(out, body_frames_);
+  save_frames(out, strip_frames_);
+}
+
+void GeometrySeries::load(io::CheckpointReader& in) {
+  in.read_tag("geometry frames");
+  body_frames_ = load_frames(in);
+  strip_frames_ = load_frames(in);
+}
+
+void GeometrySeries::resume(long step) {
+  next_ = next_frame_after(step, n_steps_, output_.frames);
+}
+
+void GeometrySeries::resume(SeriesFrames body, SeriesFrames strip, long step) {
+  body_frames_ = std::move(body);
+  strip_frames_ = std::move(strip);
+  resume(step);
+}
 
 Vector2 GeometrySeries::place(const Vector2& inertial) const {
   return output_.mesh_frame ? Vector2(output_.origin + Vector2(-inertial.x(), inertial.y())) : inertial;

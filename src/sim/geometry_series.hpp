@@ -9,6 +9,7 @@
 
 #include "body/flying_body.hpp"
 #include "core/types.hpp"
+#include "io/checkpoint.hpp"
 #include "io/schema.hpp"
 
 namespace bfsi::sim {
@@ -38,6 +39,16 @@ GeometryOutput geometry_output_from_case(const io::Case& config, const std::stri
 /// CG position and pitch, in the coupling's inertial frame.
 std::vector<Vector2> body_outline(const GeometryOutput& output, const Vector2& cg, double pitch);
 
+/// The frames of a series so far, in order: (time, file name) as its .pvd lists them.
+using SeriesFrames = std::vector<std::pair<double, std::string>>;
+/// A series' frames as checkpoint records (after the tag "frames"), and back.
+void save_frames(io::CheckpointWriter& out, const SeriesFrames& frames);
+SeriesFrames load_frames(io::CheckpointReader& in);
+
+/// The first frame due after `step` in a series of `frames` frames evenly over `n_steps` steps, as an
+/// uninterrupted run has it (every n_steps / frames steps from step 0, and the last step).
+long next_frame_after(long step, long n_steps, long frames);
+
 /// The frames of one run: fields/body_NNNNNN.vtu (the outline, one polygon) and, with strips,
 /// fields/strip_NNNNNN.vtu (one polyline per strip with point data station, deflection and curvature,
 /// cell data strip), each series with its .pvd collection of times, rewritten at every frame.
@@ -48,6 +59,16 @@ class GeometrySeries {
   /// Writes the frame of `step` when one is due.
   void record(const body::FlyingBody& flying, long step);
   std::size_t size() const { return body_frames_.size(); }
+
+  /// The frames written so far (a checkpoint's), and a continued run's series from them: the frames of
+  /// the checkpoint (`frames`, as save() wrote them) stay listed, those after its `step` follow at the
+  /// cadence of an uninterrupted run of this series' steps, and the .pvd files list both.
+  void save(io::CheckpointWriter& out) const;
+  /// Lists the frames of a checkpoint (save()); resume() then places the next frame after its `step`.
+  void load(io::CheckpointReader& in);
+  void resume(long step);
+  /// load() and resume() with frames read elsewhere.
+  void resume(SeriesFrames body, SeriesFrames strip, long step);
 
  private:
   Vector2 place(const Vector2& inertial) const;

@@ -14,7 +14,8 @@
 namespace bfsi::sim {
 namespace {
 
-constexpr const char* kMagic = "bfsi-run-ckpt-1";
+// Format 2: a re-meshed finite-volume run saves its mesh, the geometry frames their series.
+constexpr const char* kMagic = "bfsi-run-ckpt-2";
 constexpr const char* kWhat = "a bfsi run checkpoint";
 
 bool restart_may_change(const std::string& key) {

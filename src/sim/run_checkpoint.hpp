@@ -77,7 +77,8 @@ class RunCheckpoints {
   /// Writes one now.
   void write(long step, double time, const Save& save);
   /// Why a checkpoint written now could not be continued from ("" if it can): recorded in its header,
-  /// so that `bfsi run --restart` refuses it before it touches the run folder (a re-meshed FV run).
+  /// so that `bfsi run --restart` refuses it before it touches the run folder. (No model needs it now: a
+  /// re-meshed finite-volume run saves its mesh.)
   void set_refusal(std::function<std::string()> why) { refusal_ = std::move(why); }
 
  private:

@@ -61,21 +61,26 @@ nlohmann::json run_vacuum(const io::Case& config, const io::RunFolder& folder) {
   running.add(start.linear_momentum.x()).add(start.linear_momentum.y()).add(start.angular_momentum);
   running.add(start.kinetic_energy).add(start.strain_energy).add(start.potential_energy);
   running.add(drift_linear).add(drift_angular).add(drift_energy).add(max_tip).add(max_pitch).add(newton_total);
+  GeometrySeries geometry(geometry_output_from_case(config, "vacuum.geometry_frames"), n_steps,
+                          folder.root() / "fields");
   const RunCheckpoints::Save save = [&](io::CheckpointWriter& out) {
     flyer.save(out);
     running.save(out);
+    geometry.save(out);
   };
+  // A restarted run lists the frames of its checkpoint and goes on at an uninterrupted run's cadence.
   const long first_step = checkpoints.restarting() ? checkpoints.restore(n_steps,
                                                                          [&](io::CheckpointReader& in) {
                                                                            flyer.load(in);
                                                                            running.load(in);
+                                                                           geometry.load(in);
                                                                          })
                                                    : 0;
-  if (first_step == 0) write(0.0);
-  // A restarted run writes its frames from the restart on (the series of the first part is not reread).
-  GeometrySeries geometry(geometry_output_from_case(config, "vacuum.geometry_frames"), n_steps,
-                          folder.root() / "fields");
-  geometry.record(flyer, first_step);
+  if (first_step > 0) geometry.resume(first_step);
+  if (first_step == 0) {
+    write(0.0);
+    geometry.record(flyer, 0);
+  }
   core::Progress progress("vacuum", static_cast<std::size_t>(n_steps));
   long steps_done = n_steps;
   for (long n = first_step + 1; n <= n_steps; ++n) {

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,47 @@ void expect_same_run(const fs::path& a, const fs::path& b, const Split& s) {
   EXPECT_EQ(responses(a).dump(), responses(b).dump());
 }
 
+/// The names of the files in `folder`/fields, sorted.
+std::vector<std::string> field_files(const fs::path& folder) {
+  std::vector<std::string> names;
+  if (!fs::exists(folder / "fields")) return names;
+  for (const auto& e : fs::directory_iterator(folder / "fields")) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// The geometry frames (fields/body.pvd, strip.pvd and their frames) of `a` and `b` are the same files.
+void expect_same_frames(const fs::path& a, const fs::path& b) {
+  const std::vector<std::string> names = field_files(a);
+  EXPECT_FALSE(names.empty());
+  EXPECT_EQ(names, field_files(b));
+  for (const auto& name : names) {
+    EXPECT_TRUE(slurp(a / "fields" / name) == slurp(b / "fields" / name)) << "fields/" << name << " differs";
+  }
+}
+
+/// The <DataSet .../> lines of a .pvd.
+std::vector<std::string> pvd_entries(const fs::path& file) {
+  std::vector<std::string> lines;
+  std::istringstream in(slurp(file));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("<DataSet", 0) == 0) lines.push_back(line);
+  }
+  return lines;
+}
+
+/// A geometry frame's file name: body_000060.vtu.
+std::string fmt_frame(const std::string& series, long step) {
+  std::string digits = std::to_string(step);
+  return series + "_" + std::string(6 - digits.size(), '0') + digits + ".vtu";
+}
+
+/// The step of a frame's .pvd line (file="body_000012.vtu": 12).
+long frame_step(const std::string& entry) {
+  const auto underscore = entry.rfind('_');
+  return std::stol(entry.substr(underscore + 1, 6));
+}
+
 /// 2N steps in one run == N steps, then --restart with end_time raised, N more.
 void expect_restart_is_bitwise(const std::string& name, const Split& s) {
   const auto dir = scratch(name);
@@ -85,6 +127,8 @@ void expect_restart_is_bitwise(const std::string& name, const Split& s) {
       run(dir, "run " + base + " --set " + s.end_key + "=" + s.full + " --restart " + (dir / "split").string());
   ASSERT_EQ(rest.code, 0) << rest.err;
   expect_same_run(dir / "full", dir / "split", s);
+  // With a frame at every step of either part (100 frames over at most 200 steps), the series are one.
+  expect_same_frames(dir / "full", dir / "split");
   EXPECT_NE(slurp(dir / "split" / "log.txt").find("continuing from"), std::string::npos);
   EXPECT_TRUE(nlohmann::json::parse(slurp(dir / "split" / "summary.json")).value("restarted", false));
 }
@@ -153,6 +197,37 @@ TEST(Restart, KilledWhileWritingACheckpointContinuesFromThePreviousOne) {
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(slurp(folder / "log.txt").find("at step 60"), std::string::npos) << slurp(folder / "log.txt");
   expect_same_run(dir / "full", folder, s);
+  expect_same_frames(dir / "full", folder);
+}
+
+TEST(Restart, GeometryFramesGoOnAtTheCadenceOfAnUninterruptedRun) {
+  // 10 frames: every 5 steps over the first part's 50, every 10 over the whole run's 100. The continued
+  // run lists the first part's frames and adds the whole run's after step 50, with the same files.
+  const auto dir = scratch("frames");
+  const std::string base = kCases + "vacuum/pitch_rate.toml --set vacuum.geometry_frames=10";
+  ASSERT_EQ(run(dir, "run " + base + " --set vacuum.end_time=0.1 --out " + (dir / "full").string()).code, 0);
+  ASSERT_EQ(run(dir, "run " + base + " --set vacuum.end_time=0.05 --out " + (dir / "split").string()).code, 0);
+  for (const char* series : {"body", "strip"}) {
+    const std::vector<std::string> first = pvd_entries(dir / "split" / "fields" / (std::string(series) + ".pvd"));
+    ASSERT_EQ(first.size(), 11u) << series;
+    ASSERT_EQ(frame_step(first.back()), 50) << first.back();
+  }
+  ASSERT_EQ(run(dir, "run " + base + " --set vacuum.end_time=0.1 --restart " + (dir / "split").string()).code, 0);
+  for (const char* series : {"body", "strip"}) {
+    const std::string pvd = std::string(series) + ".pvd";
+    std::vector<std::string> expected;
+    for (const auto& e : pvd_entries(dir / "split" / "fields" / pvd)) {
+      if (frame_step(e) <= 50) expected.push_back(e);
+    }
+    EXPECT_EQ(expected.size(), 11u) << "the first part's frames stay listed";
+    for (const auto& e : pvd_entries(dir / "full" / "fields" / pvd)) {
+      if (frame_step(e) <= 50) continue;
+      expected.push_back(e);
+      const std::string name = fmt_frame(series, frame_step(e));
+      EXPECT_TRUE(slurp(dir / "full" / "fields" / name) == slurp(dir / "split" / "fields" / name)) << name;
+    }
+    EXPECT_EQ(pvd_entries(dir / "split" / "fields" / pvd), expected) << pvd;
+  }
 }
 
 TEST(Restart, SigtermWritesACheckpointToContinueFrom) {
@@ -205,6 +280,16 @@ TEST(Restart, ACheckpointOfAnotherCaseIsRefusedWithOneLine) {
   expect_refusal("run " + kCases + "vacuum/pitch_rate.toml" + restart, "case.scenario");
   expect_refusal("run " + base + " --set simulation.end_time=0.04 --restart " + (dir / "nowhere").string(),
                  "no checkpoint there");
+  {
+    // A checkpoint of the first format (before re-meshed runs saved their mesh): refused as such.
+    fs::copy_file(folder / "checkpoint.bin", dir / "checkpoint.bin");
+    std::fstream file(folder / "checkpoint.bin", std::ios::binary | std::ios::in | std::ios::out);
+    file.seekp(14);
+    file.put('1');
+  }
+  expect_refusal("run " + base + " --set simulation.end_time=0.04" + restart, "in format 1");
+  expect_refusal("run " + base + " --set simulation.end_time=0.04" + restart, "run the case again from the start");
+  fs::copy_file(dir / "checkpoint.bin", folder / "checkpoint.bin", fs::copy_options::overwrite_existing);
   {
     std::ofstream(folder / "checkpoint.bin", std::ios::binary | std::ios::app) << "";
     fs::resize_file(folder / "checkpoint.bin", fs::file_size(folder / "checkpoint.bin") / 2);

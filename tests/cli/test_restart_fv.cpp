@@ -1,6 +1,7 @@
 // Restart of `bfsi run` with the finite-volume fluid (capsule with its strip in a coarse 2D mesh, the
 // regression case capsule_strip_fv_short; the flap behind a square, scenario fsi): 2N steps equal N steps
-// + restart + N steps bitwise; a run that has re-meshed is refused with one line.
+// + restart + N steps bitwise, also for a run that re-meshes before and after its checkpoint (the mesh of
+// the last re-meshing is in the checkpoint), with the same series of flow and geometry frames.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -10,7 +11,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "../support/bfsi_process.hpp"
 
@@ -78,16 +81,46 @@ TEST(RestartFv, FlapBehindASquareIsBitwise) {
   expect_split_equals_whole(dir, base, "0.008", "0.016");
 }
 
-TEST(RestartFv, ARemeshedRunIsRefused) {
+/// The lines of a CSV without its last column (remesh.csv: the wall time of each re-meshing).
+std::string without_last_column(const std::string& text) {
+  std::string out, line;
+  std::istringstream in(text);
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+/// Every file of `a`/fields equals its namesake in `b`/fields (the same names): the series' .pvd, the
+/// frames and frames.csv. Returns how many files there are.
+std::size_t expect_same_fields(const fs::path& a, const fs::path& b) {
+  std::vector<std::string> names, others;
+  for (const auto& e : fs::directory_iterator(a / "fields")) names.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(b / "fields")) others.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::sort(others.begin(), others.end());
+  EXPECT_EQ(names, others);
+  for (const auto& name : names) {
+    EXPECT_TRUE(slurp(a / "fields" / name) == slurp(b / "fields" / name)) << "fields/" << name << " differs";
+  }
+  return names.size();
+}
+
+TEST(RestartFv, ARemeshedRunIsBitwise) {
+  // Re-meshed before every step from the second on: once before the checkpoint at step 2, twice after it
+  // (the first of those from the checkpoint's mesh). Every step has its frames (4 flow fields over 4
+  // steps, 100 geometry frames): the split run's series equal the whole run's.
   const auto dir = scratch("remeshed");
-  const std::string base = "run " + kCase + kShort + " --set fluid.fv.remesh.every=1";
-  const auto folder = dir / "run";
-  ASSERT_EQ(run(dir, base + " --set simulation.end_time=0.002 --out " + folder.string()).code, 0)
-      << slurp(dir / "stderr.txt");
-  const Result r = run(dir, base + " --set simulation.end_time=0.004 --restart " + folder.string());
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_NE(r.err.find("re-meshed run cannot be continued"), std::string::npos) << r.err;
+  const std::string base = "run " + kCase + kShort + " --set fluid.fv.remesh.every=1 --set simulation.flow_fields=4";
+  expect_split_equals_whole(dir, base, "0.002", "0.004");
+  const auto remeshings = [](const fs::path& f) {
+    return nlohmann::json::parse(slurp(f / "summary.json"))["responses"]["remeshing"]["count"].get<int>();
+  };
+  EXPECT_EQ(remeshings(dir / "full"), 3);
+  EXPECT_EQ(remeshings(dir / "split"), 3);
+  EXPECT_EQ(without_last_column(slurp(dir / "full" / "remesh.csv")),
+            without_last_column(slurp(dir / "split" / "remesh.csv")));
+  EXPECT_NE(slurp(dir / "split" / "log.txt").find("continuing from"), std::string::npos);
+  // flow, body and strip: a .pvd and 5 frames each, and frames.csv.
+  EXPECT_EQ(expect_same_fields(dir / "full", dir / "split"), 3u * 6u + 1u);
 }
 
 }  // namespace

@@ -96,6 +96,9 @@ TEST(Checkpoint, BadFilesAreInputErrorsNamingTheFile) {
   };
   expect_error([&] { CheckpointReader(file, "other-ckpt-v1", "another kind of checkpoint"); },
                "not another kind of checkpoint");
+  // The same kind in another format version says so.
+  expect_error([&] { CheckpointReader(file, "test-ckpt-v2", "a test checkpoint"); },
+               "a test checkpoint in format v1 (written by another version of bfsi); this bfsi reads format v2");
   expect_error(
       [&] {
         CheckpointReader in(file, "test-ckpt-v1", "a test checkpoint");

@@ -27,3 +27,8 @@ bfsi_add_test(test_remesh
   SOURCES test_remesh.cpp
   DEPS bfsi_mesh
   LABELS unit)
+
+bfsi_add_test(test_mesh_checkpoint
+  SOURCES test_mesh_checkpoint.cpp
+  DEPS bfsi_mesh
+  LABELS unit)

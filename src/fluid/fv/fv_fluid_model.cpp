@@ -13,6 +13,7 @@
 #include "core/log.hpp"
 #include "core/strings.hpp"
 #include "mesh/mesh_case.hpp"
+#include "mesh/mesh_checkpoint.hpp"
 #include "mesh/remesh.hpp"
 
 namespace bfsi::fluid::fv {
@@ -289,6 +290,7 @@ void FvFluidModel::remesh(const std::string& reason) {
   mesh::Mesh fresh(mesh::remesh(current, {.size_factor = policy.size_factor, .target_cells = target}));
   const std::vector<mesh::Index> new_of_old = mesh::match_nodes(current, fresh);
   std::unique_ptr<Solver> next = transfer_solution(*solver_, fresh, policy.order, &record.transfer);
+  solver_nodes_ = fresh.nodes();  // what the solver was built on: a checkpoint rebuilds it there
   // The new reference mesh: the new mesh seen from the body at rest (its strips as they are bent now),
   // the inverse of pose()'s rigid motion.
   const Vector3 shift(-last_body_.cg_position.x(), last_body_.cg_position.y(), 0.0);
@@ -362,8 +364,29 @@ void FvFluidModel::save(io::CheckpointWriter& out) const {
   out.tag("fv fluid");
   out.integer(static_cast<std::int64_t>(remeshings_.size()));
   if (!remeshings_.empty()) {
-    out.integer(remeshings_.front().step);
-    return;
+    // The mesh the last re-meshing made: at rest (the reference of the motion) and the nodes the solver
+    // was built on; the plates' material coordinates on it, the target cell count and the re-meshings.
+    mesh::save_mesh(out, reference_mesh_);
+    out.vectors(solver_nodes_);
+    out.integer(initial_cells_);
+    out.real(geometry_.rbf.support_radius);
+    out.integer(static_cast<std::int64_t>(plates_.size()));
+    for (const PlateInterface& p : plates_) p.save(out);
+    for (const RemeshRecord& r : remeshings_) {
+      out.integer(r.step);
+      out.real(r.time);
+      out.text(r.reason);
+      out.real(r.min_volume_ratio);
+      out.real(r.min_scaled_jacobian);
+      out.real(r.min_scaled_jacobian_after);
+      out.integer(r.transfer.cells_before);
+      out.integer(r.transfer.cells_after);
+      out.real(r.transfer.mass_error);
+      out.real(r.transfer.momentum_error);
+      out.real(r.transfer.energy_error);
+      out.boolean(r.transfer.kept_history);
+      out.real(r.seconds);
+    }
   }
   solver_->save(out);
   for (double v : {last_body_.cg_position.x(), last_body_.cg_position.y(), last_body_.cg_velocity.x(),
@@ -390,17 +413,55 @@ void FvFluidModel::save(io::CheckpointWriter& out) const {
 void FvFluidModel::load(io::CheckpointReader& in, const BodyState& initial_body,
                         const std::vector<StripState>& initial_strips) {
   in.read_tag("fv fluid");
-  if (const std::int64_t n = in.integer(); n > 0) {
-    in.fail(
-        fmt::format("the finite-volume mesh was made again {} times (first before step {}); a re-meshed run "
-                    "cannot be continued (its new mesh is not in the checkpoint): run it again from the start",
-                    n, in.integer() + 1));
-  }
-  // The mesh placed at the initial pose, as the initial solve placed it; then the saved step on it.
-  attach_strips(initial_body, initial_strips);
-  {
+  const std::int64_t n_remeshings = in.integer();
+  if (n_remeshings < 0 || n_remeshings > 100000000) in.fail("the checkpoint is corrupt (the re-meshing count)");
+  if (n_remeshings == 0) {
+    // The mesh placed at the initial pose, as the initial solve placed it; then the saved step on it.
+    attach_strips(initial_body, initial_strips);
     mesh::Mesh m = solver_->mesh();
     m.set_nodes(pose(initial_body, initial_strips));
+    solver_ = std::make_unique<Solver>(std::move(m), settings_);
+  } else {
+    // The mesh of the last re-meshing, not the case's: the solver is rebuilt on it as the transfer built
+    // it, the motion re-based on it as remesh() re-based it.
+    if (initial_strips.size() != geometry_.strip_patches.size() || initial_strips.empty()) {
+      in.fail("the checkpoint of a re-meshed run does not match this case's strips");
+    }
+    reference_mesh_ = mesh::load_mesh(in);
+    solver_nodes_ = in.vectors(static_cast<std::size_t>(reference_mesh_.n_nodes()), "the solver's mesh nodes");
+    initial_cells_ = static_cast<mesh::Index>(in.integer());
+    geometry_.rbf.support_radius = in.real();
+    if (in.integer() != static_cast<std::int64_t>(geometry_.strip_patches.size())) {
+      in.fail("the checkpoint's plate interfaces do not match this case's strips");
+    }
+    plates_.clear();
+    for (std::size_t j = 0; j < geometry_.strip_patches.size(); ++j) {
+      plates_.push_back(PlateInterface::load(in, reference_mesh_));
+      if (plates_.back().geometry().patch != geometry_.strip_patches[j]) {
+        in.fail("the checkpoint's plate interfaces do not match this case's strip patches");
+      }
+    }
+    remeshings_.clear();
+    for (std::int64_t i = 0; i < n_remeshings; ++i) {
+      RemeshRecord r;
+      r.step = static_cast<int>(in.integer());
+      r.time = in.real();
+      r.reason = in.text();
+      r.min_volume_ratio = in.real();
+      r.min_scaled_jacobian = in.real();
+      r.min_scaled_jacobian_after = in.real();
+      r.transfer.cells_before = static_cast<Index>(in.integer());
+      r.transfer.cells_after = static_cast<Index>(in.integer());
+      r.transfer.mass_error = in.real();
+      r.transfer.momentum_error = in.real();
+      r.transfer.energy_error = in.real();
+      r.transfer.kept_history = in.boolean();
+      r.seconds = in.real();
+      remeshings_.push_back(std::move(r));
+    }
+    build_morph();
+    mesh::Mesh m = reference_mesh_;
+    m.set_nodes(solver_nodes_);
     solver_ = std::make_unique<Solver>(std::move(m), settings_);
   }
   solver_->set_freestream();

@@ -87,7 +87,10 @@ class FvFluidModel final : public FluidModel {
   double dynamic_pressure() const override;
   /// The solver's step (flow, time levels, mesh nodes and motion), the last pose, quality and RBF fit:
   /// load() places the mesh at the initial pose as the initial solve did, then restores them. A model
-  /// that has re-meshed writes only that fact, and load() refuses it (the re-made mesh is not saved).
+  /// that has re-meshed also writes the mesh of its last re-meshing (mesh/mesh_checkpoint.hpp: at rest,
+  /// and the nodes its solver was built on), the plates' material coordinates on it, the target cell
+  /// count and its re-meshings: load() rebuilds the solver and the mesh motion on that mesh, as remesh()
+  /// left them, instead of the case's mesh.
   void save(io::CheckpointWriter& out) const override;
   void load(io::CheckpointReader& in, const BodyState& initial_body,
             const std::vector<StripState>& initial_strips) override;
@@ -132,9 +135,10 @@ class FvFluidModel final : public FluidModel {
   bool trial_ = false;           ///< a step was solved since the last accept()
   double step_reference_ = 0.0;  ///< the inner residual of the step's first coupling iteration
   int inner_ = 0;
-  BodyState last_body_{};          ///< the body of the last solve: the pose of the mesh as it is now
-  int steps_since_remesh_ = 0;     ///< accepted steps since the mesh was last made
-  mesh::Index initial_cells_ = 0;  ///< of the mesh as given: every re-meshing's target count
+  BodyState last_body_{};              ///< the body of the last solve: the pose of the mesh as it is now
+  int steps_since_remesh_ = 0;         ///< accepted steps since the mesh was last made
+  mesh::Index initial_cells_ = 0;      ///< of the mesh as given: every re-meshing's target count
+  std::vector<Vector3> solver_nodes_;  ///< after a re-meshing: the nodes the solver was built on
   std::vector<RemeshRecord> remeshings_;
 };
 

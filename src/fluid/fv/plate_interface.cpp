@@ -123,6 +123,49 @@ PlateInterface PlateInterface::rebased(const mesh::Mesh& mesh, std::span<const m
   return out;
 }
 
+void PlateInterface::save(io::CheckpointWriter& out) const {
+  out.tag("plate interface");
+  out.text(geometry_.patch);
+  out.vector3(geometry_.root);
+  out.real(geometry_.direction);
+  out.real(geometry_.length);
+  out.vector2(tangent_);
+  out.vector2(normal_);
+  out.integer(static_cast<std::int64_t>(nodes_.size()));
+  for (const mesh::Index v : nodes_) out.integer(v);
+  out.reals(node_s_);
+  out.reals(node_n_);
+  out.reals(face_s_);
+  out.reals(face_n_);
+  out.real(half_thickness_);
+}
+
+PlateInterface PlateInterface::load(io::CheckpointReader& in, const mesh::Mesh& mesh) {
+  in.read_tag("plate interface");
+  PlateInterface p;
+  p.geometry_.patch = in.text();
+  p.geometry_.root = in.vector3();
+  p.geometry_.direction = in.real();
+  p.geometry_.length = in.real();
+  p.tangent_ = in.vector2();
+  p.normal_ = in.vector2();
+  const std::int64_t n = in.integer();
+  if (n < 0 || n > mesh.n_nodes()) in.fail("the checkpoint's plate interface is corrupt (its nodes)");
+  p.nodes_.resize(static_cast<std::size_t>(n));
+  for (mesh::Index& v : p.nodes_) v = static_cast<mesh::Index>(in.integer());
+  if (!mesh.has_patch(p.geometry_.patch) || mesh::patch_nodes(mesh, {p.geometry_.patch}) != p.nodes_) {
+    in.fail(fmt::format("the checkpoint's plate interface of patch '{}' does not match the checkpoint's mesh",
+                        p.geometry_.patch));
+  }
+  const auto n_faces = static_cast<std::size_t>(mesh.patch(p.geometry_.patch).n_faces);
+  p.node_s_ = in.reals(p.nodes_.size(), "the plate's node stations");
+  p.node_n_ = in.reals(p.nodes_.size(), "the plate's node offsets");
+  p.face_s_ = in.reals(n_faces, "the plate's face stations");
+  p.face_n_ = in.reals(n_faces, "the plate's face offsets");
+  p.half_thickness_ = in.real();
+  return p;
+}
+
 std::vector<Vector3> PlateInterface::positions(std::span<const double> stations,
                                                std::span<const Vector2> points) const {
   check_stations(stations, points.size());

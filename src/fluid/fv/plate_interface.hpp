@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "io/checkpoint.hpp"
 #include "mesh/mesh.hpp"
 
 namespace bfsi::fluid::fv {
@@ -41,6 +42,13 @@ class PlateInterface {
   /// projects on). Throws core::LogicError if the new patch's nodes are not the old ones.
   PlateInterface rebased(const mesh::Mesh& mesh, std::span<const mesh::Index> new_of_old) const;
 
+  /// The interface as checkpoint records, and back: the material coordinates a re-meshed run carries
+  /// (rebased()), which its current reference mesh (the strips bent) no longer gives.
+  void save(io::CheckpointWriter& out) const;
+  /// Reads an interface written by save() for `mesh`; a corrupt one (or one of other nodes than the
+  /// patch's) is a core::InputError naming the file.
+  static PlateInterface load(io::CheckpointReader& in, const mesh::Mesh& mesh);
+
   const PlateGeometry& geometry() const { return geometry_; }
   /// The patch's nodes (sorted), the order of positions().
   const std::vector<mesh::Index>& nodes() const { return nodes_; }
@@ -68,6 +76,7 @@ class PlateInterface {
   const std::vector<double>& face_stations() const { return face_s_; }
 
  private:
+  PlateInterface() = default;
   PlateGeometry geometry_;
   Vector2 tangent_ = Vector2::UnitX(), normal_ = Vector2::UnitY();
   std::vector<mesh::Index> nodes_;
