@@ -44,6 +44,14 @@ std::string slurp(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+/// The lines of a CSV without its last column (remesh.csv: the wall time of each re-meshing).
+std::string without_last_column(const std::string& text) {
+  std::string out, line;
+  std::istringstream in(text);
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
 /// `base` run to `end` in one go (dir/full) and to `half`, then restarted to `end` (dir/split): the same
 /// history, coupling statistics and responses, bitwise.
 void expect_split_equals_whole(const fs::path& dir, const std::string& base, const std::string& half,
@@ -69,24 +77,31 @@ TEST(RestartFv, CapsuleWithStripIsBitwise) {
   EXPECT_TRUE(fs::exists(dir / "split" / "fields" / "flow.pvd"));
 }
 
+/// Scenario fsi: the nonlinear plate in the channel flow (the regression case flap_fsi_short).
+const std::string kFlap =
+    "run " + std::string(BFSI_SOURCE_DIR) +
+    "/cases/fsi/flap_square.toml --set fluid.fv.threads=1 --set mesh.square_flap.size=0.016"
+    " --set mesh.square_flap.plate_size=0.0012 --set mesh.square_flap.body_size=0.002"
+    " --set fluid.fv.time.max_iterations=60 --set fluid.fv.time.first_order_iterations=60"
+    " --set simulation.flow_fields=0 --set simulation.snapshots=0 --set simulation.analysis_start=0";
+
 TEST(RestartFv, FlapBehindASquareIsBitwise) {
-  // Scenario fsi: the nonlinear plate in the channel flow (the regression case flap_fsi_short), 4 + 4 steps.
+  // 4 + 4 steps.
   const auto dir = scratch("flap");
-  const std::string base =
-      "run " + std::string(BFSI_SOURCE_DIR) +
-      "/cases/fsi/flap_square.toml --set fluid.fv.threads=1 --set mesh.square_flap.size=0.016"
-      " --set mesh.square_flap.plate_size=0.0012 --set mesh.square_flap.body_size=0.002"
-      " --set fluid.fv.time.max_iterations=60 --set fluid.fv.time.first_order_iterations=60"
-      " --set simulation.flow_fields=0 --set simulation.snapshots=0 --set simulation.analysis_start=0";
-  expect_split_equals_whole(dir, base, "0.008", "0.016");
+  expect_split_equals_whole(dir, kFlap, "0.008", "0.016");
 }
 
-/// The lines of a CSV without its last column (remesh.csv: the wall time of each re-meshing).
-std::string without_last_column(const std::string& text) {
-  std::string out, line;
-  std::istringstream in(text);
-  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-  return out;
+TEST(RestartFv, ARemeshedFlapIsBitwise) {
+  // Re-meshed every 3 steps (the regression case flap_remesh_short re-meshes every step): before step 4,
+  // one step before the checkpoint at step 4, and before step 7, 3 steps after the last re-meshing,
+  // counted across the restart.
+  const auto dir = scratch("flap_remeshed");
+  expect_split_equals_whole(dir, kFlap + " --set fluid.fv.remesh.every=3", "0.008", "0.016");
+  for (const char* run : {"full", "split"}) {
+    EXPECT_EQ(nlohmann::json::parse(slurp(dir / run / "summary.json"))["responses"]["remeshing"]["count"], 2) << run;
+  }
+  EXPECT_EQ(without_last_column(slurp(dir / "full" / "remesh.csv")),
+            without_last_column(slurp(dir / "split" / "remesh.csv")));
 }
 
 /// Every file of `a`/fields equals its namesake in `b`/fields (the same names): the series' .pvd, the
