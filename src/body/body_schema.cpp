@@ -11,11 +11,7 @@ namespace bfsi::body {
 
 void declare_schema(io::Schema& schema) {
   schema.section("body", "The flying rigid body: motion, mass properties, initial state, gravity.");
-  schema.add_string("body.motion", "pitch")
-      .choices({"pitch", "planar", "6dof", "fixed"})
-      .doc(
-          "Degrees of freedom: pitch about a fixed CG, planar (x, y, pitch), 6dof (quaternion attitude), fixed (held "
-          "at rest, its strips free: the FSI benchmarks)");
+  schema.add_string("body.motion", to_string(BodyMotion::pitch)).choices(body_motions()).doc("Degrees of freedom");
   schema.add_real("body.mass", 1.0).positive().unit("kg").doc("Mass of the body without its strips");
   schema.add_real("body.inertia", 0.01).positive().unit("kg m^2").doc("Moment of inertia about the CG, pitch axis (z)");
   schema.add_reals("body.inertia_tensor", {})
@@ -66,7 +62,7 @@ void declare_schema(io::Schema& schema) {
 }
 
 RigidBody rigid_body_from_case(const io::Case& config) {
-  const BodyMotion motion = parse_body_motion(config.string("body.motion"));
+  const BodyMotion motion = body_motions().parse(config, "body.motion");
   MassProperties properties;
   properties.mass = config.real("body.mass");
   const double izz = config.real("body.inertia");

@@ -12,25 +12,21 @@
 
 namespace bfsi::body {
 
+const io::EnumRegistry<BodyMotion>& body_motions() {
+  static const io::EnumRegistry<BodyMotion> registry(
+      "body.motion", {{BodyMotion::pitch, "pitch", "pitch about a fixed CG"},
+                      {BodyMotion::planar, "planar", "x, y and pitch"},
+                      {BodyMotion::six_dof, "6dof", "quaternion attitude"},
+                      {BodyMotion::fixed, "fixed", "held at rest, its strips free (the FSI benchmarks)"}});
+  return registry;
+}
+
 std::string to_string(BodyMotion motion) {
-  switch (motion) {
-    case BodyMotion::pitch:
-      return "pitch";
-    case BodyMotion::planar:
-      return "planar";
-    case BodyMotion::six_dof:
-      return "6dof";
-    case BodyMotion::fixed:
-      return "fixed";
-  }
-  return "?";
+  return body_motions().name(motion);
 }
 
 BodyMotion parse_body_motion(const std::string& text) {
-  for (const auto motion : {BodyMotion::pitch, BodyMotion::planar, BodyMotion::six_dof, BodyMotion::fixed}) {
-    if (to_string(motion) == text) return motion;
-  }
-  throw core::InputError(fmt::format("body motion '{}': expected one of pitch, planar, 6dof, fixed", text));
+  return body_motions().parse(text);
 }
 
 int n_dofs(BodyMotion motion) {

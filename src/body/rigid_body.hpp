@@ -8,6 +8,7 @@
 
 #include "core/types.hpp"
 #include "io/checkpoint.hpp"
+#include "io/enum_registry.hpp"
 
 namespace bfsi::body {
 
@@ -20,6 +21,8 @@ enum class BodyMotion {
 };
 
 /// "pitch", "planar", "6dof", "fixed".
+/// The spellings of body.motion.
+const io::EnumRegistry<BodyMotion>& body_motions();
 std::string to_string(BodyMotion motion);
 /// Inverse of to_string; throws core::InputError naming the allowed values.
 BodyMotion parse_body_motion(const std::string& text);

@@ -78,7 +78,9 @@ io::Schema campaign_schema() {
   schema.section("campaign", "A DOE campaign: a base case, factors on case keys, a design, responses.");
   schema.add_string("campaign.name", "").doc("Name in reports; empty: the campaign file's name");
   schema.add_string("campaign.base", "").required().doc("Base case file, relative to the campaign file");
-  schema.add_string("campaign.design", "full-factorial").choices(doe::design_types()).doc("Design type");
+  schema.add_string("campaign.design", doe::design_types().name(doe::DesignType::full_factorial))
+      .choices(doe::design_types())
+      .doc("Design type");
   schema.add_integer("campaign.replicates", 1).range(1, 100).doc("Replicates of the design");
   schema.add_integer("campaign.center_points", 0).range(0, 100).doc("Centre points");
   schema.add_bool("campaign.randomize", false).doc("Randomise the run order");

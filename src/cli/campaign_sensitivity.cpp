@@ -1,5 +1,5 @@
 // The sensitivity and uncertainty part of a DOE campaign: its case-file keys, the design options they set, and
-// the indices, statistics and charts of the sensitivity, morris and monte-carlo designs in the campaign report.
+// the indices, statistics and charts of the sensitivity, morris and monte_carlo designs in the campaign report.
 #include "cli/campaign_sensitivity.hpp"
 
 #include <fmt/format.h>
@@ -39,16 +39,15 @@ void set_sensitivity_spec(const io::Case& campaign, doe::DesignSpec& spec) {
     distributions.push_back(doe::distribution_from_table(tables[j], spec.factors[j]));
     any = any || !tables[j].string("distribution").empty();
   }
-  const std::string& type = spec.type;
-  if (any && (type == "morris" || type == "morris-radial")) {
+  const doe::DesignType type = doe::design_types().parse(campaign, "campaign.design");
+  if (any && (type == doe::DesignType::morris || type == doe::DesignType::morris_radial)) {
     throw core::InputError(campaign.describe("campaign.design",
                                              "a morris design screens over the factor ranges: "
                                              "remove the factors' distributions"));
   }
-  const auto types = doe::sensitivity_design_types();
-  if (any && std::find(types.begin(), types.end(), type) == types.end()) {
+  if (any && !doe::is_sensitivity_design(type)) {
     throw core::InputError(campaign.describe(
-        "campaign.design", "factor distributions need a sensitivity, monte-carlo or quasi-monte-carlo design"));
+        "campaign.design", "factor distributions need a sensitivity, monte_carlo or quasi_monte_carlo design"));
   }
   spec.distributions = std::move(distributions);
   for (const auto& limit : campaign.strings("campaign.limits")) {
@@ -65,10 +64,12 @@ void set_sensitivity_spec(const io::Case& campaign, doe::DesignSpec& spec) {
 
 std::string sensitivity_section(const io::Case& campaign, const doe::Design& design, const io::CsvTable& design_table,
                                 const std::filesystem::path& root, nlohmann::json& summary) {
-  const auto types = doe::sensitivity_design_types();
-  if (std::find(types.begin(), types.end(), design.type) == types.end()) return "";
-  const doe::SensitivityMethod method = design.type == "sensitivity" ? doe::SensitivityMethod::sobol
-                                        : design.type == "morris" || design.type == "morris-radial"
+  // The sensitivity designs are labelled with their type's spelling.
+  const auto* entry = doe::design_types().find(design.type);
+  if (entry == nullptr || !doe::is_sensitivity_design(entry->value)) return "";
+  const doe::DesignType type = entry->value;
+  const doe::SensitivityMethod method = type == doe::DesignType::sensitivity ? doe::SensitivityMethod::sobol
+                                        : type == doe::DesignType::morris || type == doe::DesignType::morris_radial
                                             ? doe::SensitivityMethod::morris
                                             : doe::SensitivityMethod::uncertainty;
   std::vector<doe::Limit> limits;

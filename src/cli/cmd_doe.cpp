@@ -150,7 +150,7 @@ void add_design(CLI::App* doe_app, Action& action) {
     std::size_t k = 0;
   };
   auto o = std::make_shared<Options>();
-  command->add_option("-t,--type", o->spec.type, fmt::format("Design type: {}", fmt::join(doe::design_types(), ", ")))
+  command->add_option("-t,--type", o->spec.type, fmt::format("Design type: {}", doe::design_types().choices().joined()))
       ->required();
   command->add_option("-f,--factors,--factor", o->factors,
                       "Factors: NAME=LOW:HIGH, NAME=LOW:HIGH:log, NAME=V1,V2,... (unit: NAME[m]=...)");
@@ -166,7 +166,7 @@ void add_design(CLI::App* doe_app, Action& action) {
                       "Fractional: p of 2^(k-p) (default generators); CCD: of its cube");
   command->add_option("--array", o->spec.array, "Taguchi array: L4, L8, L9, L12, L16, L16(4^5), L18, L25, L27, L32");
   command->add_option("--columns", o->spec.columns, "Taguchi: column (1-based) of each factor")->delimiter(',');
-  command->add_option("--runs", o->spec.runs, "Runs of plackett-burman, lhs, lhs-maximin, sobol, halton");
+  command->add_option("--runs", o->spec.runs, "Runs of plackett_burman, lhs, lhs_maximin, sobol, halton");
   command->add_option("--ccd", o->spec.ccd_variant, "CCD variant: circumscribed, inscribed, face")
       ->capture_default_str();
   command->add_option("--axial", o->spec.alpha, "CCD axial distance alpha (default: rotatable)");

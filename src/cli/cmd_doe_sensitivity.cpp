@@ -243,7 +243,7 @@ void add_doe_sensitivity_commands(CLI::App* doe_app, Action& action) {
     s->samples = 100000;
     add_source_options(command, *s);
     command->add_option("--dist", *dists,
-                        "NAME=normal:MEAN:SD, uniform:LOW:HIGH, lognormal:MEAN:SD, truncated-normal:MEAN:SD:LOW:HIGH "
+                        "NAME=normal:MEAN:SD, uniform:LOW:HIGH, lognormal:MEAN:SD, truncated_normal:MEAN:SD:LOW:HIGH "
                         "(repeatable; other factors uniform over their range)");
     command->add_option("--sampling", *sampling, "qmc (scrambled Sobol') or mc (Monte Carlo)")->capture_default_str();
     command->add_option("--limit", *limits,

@@ -31,17 +31,22 @@ std::string did_you_mean(const std::optional<std::string>& guess) {
 }
 
 std::optional<std::string> closest_match(std::string_view word, std::span<const std::string> candidates) {
+  // A typo changes a few characters: accept up to a third of the word, at least 2.
+  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
   std::optional<std::string> best;
   std::size_t best_distance = std::string_view::npos;
   for (const auto& candidate : candidates) {
+    // The difference of the lengths is a lower bound of the distance: a candidate that cannot be
+    // within the limit, or closer than the best so far, needs no O(|word| |candidate|) table.
+    const std::size_t gap =
+        word.size() > candidate.size() ? word.size() - candidate.size() : candidate.size() - word.size();
+    if (gap > limit || gap >= best_distance) continue;
     const std::size_t distance = edit_distance(word, candidate);
     if (distance < best_distance) {
       best_distance = distance;
       best = candidate;
     }
   }
-  // A typo changes a few characters: accept up to a third of the word, at least 2.
-  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
   if (!best || best_distance > limit) return std::nullopt;
   return best;
 }

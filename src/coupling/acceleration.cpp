@@ -7,23 +7,22 @@
 
 namespace bfsi::coupling {
 
+const io::EnumRegistry<AccelerationKind>& acceleration_kinds() {
+  static const io::EnumRegistry<AccelerationKind> registry(
+      "coupling acceleration",
+      {{AccelerationKind::constant, "constant", "constant under-relaxation"},
+       {AccelerationKind::aitken, "aitken", "Aitken's dynamic relaxation"},
+       {AccelerationKind::iqn_ils, "iqn_ils", "quasi-Newton IQN-ILS"}},
+      {{"iqn-ils", AccelerationKind::iqn_ils}});
+  return registry;
+}
+
 std::string to_string(AccelerationKind kind) {
-  switch (kind) {
-    case AccelerationKind::constant:
-      return "constant";
-    case AccelerationKind::aitken:
-      return "aitken";
-    case AccelerationKind::iqn_ils:
-      return "iqn-ils";
-  }
-  return "?";
+  return acceleration_kinds().name(kind);
 }
 
 AccelerationKind parse_acceleration(const std::string& text) {
-  for (const auto kind : {AccelerationKind::constant, AccelerationKind::aitken, AccelerationKind::iqn_ils}) {
-    if (to_string(kind) == text) return kind;
-  }
-  throw core::InputError(fmt::format("coupling acceleration '{}': expected one of constant, aitken, iqn-ils", text));
+  return acceleration_kinds().parse(text);
 }
 
 Vector ConstantRelaxation::next(const Vector& input, const Vector& output, int) {

@@ -8,21 +8,23 @@
 
 #include "core/types.hpp"
 #include "io/checkpoint.hpp"
+#include "io/enum_registry.hpp"
 
 namespace bfsi::coupling {
 
 enum class AccelerationKind { constant, aitken, iqn_ils };
-/// "constant", "aitken", "iqn-ils".
+/// The spellings of the accelerations (coupling.acceleration).
+const io::EnumRegistry<AccelerationKind>& acceleration_kinds();
 std::string to_string(AccelerationKind kind);
 AccelerationKind parse_acceleration(const std::string& text);
 
 struct AccelerationSettings {
   AccelerationKind kind = AccelerationKind::iqn_ils;
-  double relaxation = 0.5;  ///< constant: the factor; aitken and iqn-ils: the first iteration's factor
-  int reuse = 8;            ///< iqn-ils: past time steps whose secant columns are kept
-  double filter = 1e-10;    ///< iqn-ils: QR filter, a column is dropped when its part orthogonal to
+  double relaxation = 0.5;  ///< constant: the factor; aitken and iqn_ils: the first iteration's factor
+  int reuse = 8;            ///< iqn_ils: past time steps whose secant columns are kept
+  double filter = 1e-10;    ///< iqn_ils: QR filter, a column is dropped when its part orthogonal to
                             ///< the newer ones is below filter times its norm
-  int max_columns = 100;    ///< iqn-ils: most columns (newest kept)
+  int max_columns = 100;    ///< iqn_ils: most columns (newest kept)
 };
 
 /// The update of the interface input of iteration k+1 from the input x_k of iteration k and the
@@ -35,7 +37,7 @@ class Acceleration {
   virtual Vector next(const Vector& input, const Vector& output, int iteration) = 0;
   /// The time step converged (called once per step after its last iteration).
   virtual void end_step() {}
-  /// Columns currently held (iqn-ils), for statistics.
+  /// Columns currently held (iqn_ils), for statistics.
   virtual int n_columns() const { return 0; }
   /// The state carried from step to step (Aitken's last factor, IQN-ILS's reused columns) as checkpoint
   /// records, and back; nothing for a strategy without one.
@@ -81,7 +83,7 @@ class AitkenRelaxation : public Acceleration {
 class IqnIls : public Acceleration {
  public:
   explicit IqnIls(const AccelerationSettings& settings) : settings_(settings) {}
-  std::string name() const override { return "iqn-ils"; }
+  std::string name() const override { return "iqn_ils"; }
   Vector next(const Vector& input, const Vector& output, int iteration) override;
   void end_step() override;
   int n_columns() const override;

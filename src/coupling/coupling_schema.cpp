@@ -5,32 +5,30 @@ namespace bfsi::coupling {
 
 void declare_schema(io::Schema& schema) {
   schema.section("coupling", "Partitioned coupling of the fluid and the flying body (weak or strong).");
-  schema.add_string("coupling.scheme", "implicit-serial")
-      .choices({"explicit-serial", "explicit-parallel", "implicit-serial", "implicit-parallel"})
-      .doc(
-          "explicit: one exchange per step (weak); implicit: iterate to convergence (strong), serial "
-          "Gauss-Seidel or parallel Jacobi");
-  schema.add_string("coupling.acceleration", "iqn-ils")
-      .choices({"constant", "aitken", "iqn-ils"})
-      .doc("Implicit schemes: constant under-relaxation, Aitken, or quasi-Newton IQN-ILS");
+  schema.add_string("coupling.scheme", to_string(SchemeKind::implicit_serial))
+      .choices(scheme_kinds())
+      .doc("Coupling scheme: explicit (weak) or implicit (strong), serial or parallel");
+  schema.add_string("coupling.acceleration", to_string(AccelerationKind::iqn_ils))
+      .choices(acceleration_kinds())
+      .doc("Acceleration of the implicit schemes");
   schema.add_real("coupling.relaxation", 0.5)
       .range(0.0, 2.0)
-      .doc("Constant relaxation factor; aitken / iqn-ils: factor of the first iteration");
+      .doc("Constant relaxation factor; aitken / iqn_ils: factor of the first iteration");
   schema.add_integer("coupling.reuse", 8)
       .range(0, 1000)
       .doc("IQN-ILS: past time steps whose secant columns are reused");
   schema.add_real("coupling.filter", 1e-10).range(0.0, 1.0).doc("IQN-ILS: QR filter threshold (relative)");
   schema.add_integer("coupling.max_columns", 100).range(1, 100000).doc("IQN-ILS: most secant columns kept");
-  schema.add_string("coupling.predictor", "constant")
-      .choices({"constant", "linear", "quadratic"})
+  schema.add_string("coupling.predictor", to_string(PredictorKind::constant))
+      .choices(predictor_kinds())
       .doc("Extrapolation of the interface data to t_{n+1} for the first iteration");
   schema.add_integer("coupling.min_iterations", 1).range(1, 10000).doc("Implicit schemes: least iterations per step");
   schema.add_integer("coupling.max_iterations", 50).range(1, 10000).doc("Implicit schemes: most iterations per step");
-  schema.add_string("coupling.on_nonconvergence", "warn")
-      .choices({"stop", "warn"})
-      .doc("When a step reaches max_iterations unconverged: stop the run, or warn and go on");
-  schema.add_string("coupling.measure", "relative")
-      .choices({"absolute", "relative", "residual-relative"})
+  schema.add_string("coupling.on_nonconvergence", to_string(OnNonConvergence::warn))
+      .choices(on_nonconvergence_kinds())
+      .doc("When a step reaches max_iterations unconverged");
+  schema.add_string("coupling.measure", to_string(MeasureKind::relative))
+      .choices(measure_kinds())
       .doc("Default convergence measure on every accelerated datum (when no [[coupling.convergence]])");
   schema.add_real("coupling.tolerance", 1e-6).positive().doc("Limit of the default convergence measure");
   schema.add_strings("coupling.accelerated", {})
@@ -38,9 +36,7 @@ void declare_schema(io::Schema& schema) {
   schema.add_bool("coupling.statistics", true).doc("Write coupling.csv: iterations and residuals per step");
   io::Schema measure;
   measure.add_string("data", "").required().doc("Name of the coupled datum");
-  measure.add_string("measure", "relative")
-      .choices({"absolute", "relative", "residual-relative"})
-      .doc("Kind of measure");
+  measure.add_string("measure", to_string(MeasureKind::relative)).choices(measure_kinds()).doc("Kind of measure");
   measure.add_real("limit", 1e-6).positive().doc("Converged when the measure is at most this");
   schema.add_table_array("coupling.convergence", measure).doc("Convergence measures per coupled datum (all must hold)");
 
@@ -62,22 +58,22 @@ void declare_schema(io::Schema& schema) {
 
 CouplingSettings settings_from_case(const io::Case& config) {
   CouplingSettings settings;
-  settings.scheme = parse_scheme(config.string("coupling.scheme"));
-  settings.acceleration.kind = parse_acceleration(config.string("coupling.acceleration"));
+  settings.scheme = scheme_kinds().parse(config, "coupling.scheme");
+  settings.acceleration.kind = acceleration_kinds().parse(config, "coupling.acceleration");
   settings.acceleration.relaxation = config.real("coupling.relaxation");
   settings.acceleration.reuse = static_cast<int>(config.integer("coupling.reuse"));
   settings.acceleration.filter = config.real("coupling.filter");
   settings.acceleration.max_columns = static_cast<int>(config.integer("coupling.max_columns"));
-  settings.predictor = parse_predictor(config.string("coupling.predictor"));
+  settings.predictor = predictor_kinds().parse(config, "coupling.predictor");
   settings.min_iterations = static_cast<int>(config.integer("coupling.min_iterations"));
   settings.max_iterations = static_cast<int>(config.integer("coupling.max_iterations"));
-  settings.on_nonconvergence = parse_on_nonconvergence(config.string("coupling.on_nonconvergence"));
+  settings.on_nonconvergence = on_nonconvergence_kinds().parse(config, "coupling.on_nonconvergence");
   settings.accelerated = config.strings("coupling.accelerated");
-  settings.default_measure = parse_measure(config.string("coupling.measure"));
+  settings.default_measure = measure_kinds().parse(config, "coupling.measure");
   settings.default_limit = config.real("coupling.tolerance");
   for (const auto& table : config.tables("coupling.convergence")) {
     settings.convergence.push_back(
-        ConvergenceMeasure{table.string("data"), parse_measure(table.string("measure")), table.real("limit")});
+        ConvergenceMeasure{table.string("data"), measure_kinds().parse(table, "measure"), table.real("limit")});
   }
   return settings;
 }

@@ -12,62 +12,63 @@
 
 namespace bfsi::coupling {
 
+const io::EnumRegistry<SchemeKind>& scheme_kinds() {
+  static const io::EnumRegistry<SchemeKind> registry(
+      "coupling scheme",
+      {{SchemeKind::explicit_serial, "explicit_serial", "one exchange per step (weak), the fluid then the body"},
+       {SchemeKind::explicit_parallel, "explicit_parallel", "one exchange per step (weak), both at once"},
+       {SchemeKind::implicit_serial, "implicit_serial", "iterate to convergence (strong), Gauss-Seidel"},
+       {SchemeKind::implicit_parallel, "implicit_parallel", "iterate to convergence (strong), Jacobi"}},
+      {{"explicit-serial", SchemeKind::explicit_serial},
+       {"explicit-parallel", SchemeKind::explicit_parallel},
+       {"implicit-serial", SchemeKind::implicit_serial},
+       {"implicit-parallel", SchemeKind::implicit_parallel}});
+  return registry;
+}
+
 std::string to_string(SchemeKind kind) {
-  switch (kind) {
-    case SchemeKind::explicit_serial:
-      return "explicit-serial";
-    case SchemeKind::explicit_parallel:
-      return "explicit-parallel";
-    case SchemeKind::implicit_serial:
-      return "implicit-serial";
-    case SchemeKind::implicit_parallel:
-      return "implicit-parallel";
-  }
-  return "?";
+  return scheme_kinds().name(kind);
 }
 
 SchemeKind parse_scheme(const std::string& text) {
-  for (const auto kind : {SchemeKind::explicit_serial, SchemeKind::explicit_parallel, SchemeKind::implicit_serial,
-                          SchemeKind::implicit_parallel}) {
-    if (to_string(kind) == text) return kind;
-  }
-  throw core::InputError(fmt::format(
-      "coupling scheme '{}': expected one of explicit-serial, explicit-parallel, implicit-serial, implicit-parallel",
-      text));
+  return scheme_kinds().parse(text);
 }
 
 bool is_implicit(SchemeKind kind) {
   return kind == SchemeKind::implicit_serial || kind == SchemeKind::implicit_parallel;
 }
 
+const io::EnumRegistry<MeasureKind>& measure_kinds() {
+  static const io::EnumRegistry<MeasureKind> registry(
+      "convergence measure",
+      {{MeasureKind::absolute, "absolute", "|r|"},
+       {MeasureKind::relative, "relative", "|r| / |x|"},
+       {MeasureKind::residual_relative, "residual_relative", "|r| / |r| of the step's first iteration"}},
+      {{"residual-relative", MeasureKind::residual_relative}});
+  return registry;
+}
+
 std::string to_string(MeasureKind kind) {
-  switch (kind) {
-    case MeasureKind::absolute:
-      return "absolute";
-    case MeasureKind::relative:
-      return "relative";
-    case MeasureKind::residual_relative:
-      return "residual-relative";
-  }
-  return "?";
+  return measure_kinds().name(kind);
 }
 
 MeasureKind parse_measure(const std::string& text) {
-  for (const auto kind : {MeasureKind::absolute, MeasureKind::relative, MeasureKind::residual_relative}) {
-    if (to_string(kind) == text) return kind;
-  }
-  throw core::InputError(
-      fmt::format("convergence measure '{}': expected one of absolute, relative, residual-relative", text));
+  return measure_kinds().parse(text);
+}
+
+const io::EnumRegistry<OnNonConvergence>& on_nonconvergence_kinds() {
+  static const io::EnumRegistry<OnNonConvergence> registry(
+      "coupling on_nonconvergence",
+      {{OnNonConvergence::stop, "stop", "stop the run"}, {OnNonConvergence::warn, "warn", "warn and go on"}});
+  return registry;
 }
 
 std::string to_string(OnNonConvergence action) {
-  return action == OnNonConvergence::stop ? "stop" : "warn";
+  return on_nonconvergence_kinds().name(action);
 }
 
 OnNonConvergence parse_on_nonconvergence(const std::string& text) {
-  if (text == "stop") return OnNonConvergence::stop;
-  if (text == "warn") return OnNonConvergence::warn;
-  throw core::InputError(fmt::format("coupling on_nonconvergence '{}': expected stop or warn", text));
+  return on_nonconvergence_kinds().parse(text);
 }
 
 CouplingScheme::CouplingScheme(CouplingSettings settings, Participant& first, Participant& second)
@@ -356,7 +357,7 @@ StepReport CouplingScheme::advance(double dt) {
                   report.residuals[worst], core::format_number(settings_.convergence[worst].limit));
     if (settings_.on_nonconvergence == OnNonConvergence::stop) {
       throw core::RuntimeError(message +
-                               "; raise coupling.max_iterations, use acceleration = \"iqn-ils\" or reduce "
+                               "; raise coupling.max_iterations, use acceleration = \"iqn_ils\" or reduce "
                                "the time step (coupling.on_nonconvergence = \"warn\" goes on)");
     }
     log->warn("{}", message);

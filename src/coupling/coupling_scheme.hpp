@@ -12,21 +12,24 @@
 #include "coupling/acceleration.hpp"
 #include "coupling/participant.hpp"
 #include "coupling/predictor.hpp"
+#include "io/enum_registry.hpp"
 #include "io/files.hpp"
 
 namespace bfsi::coupling {
 
 enum class SchemeKind { explicit_serial, explicit_parallel, implicit_serial, implicit_parallel };
-/// "explicit-serial", "explicit-parallel", "implicit-serial", "implicit-parallel".
+/// The spellings of the coupling schemes (coupling.scheme).
+const io::EnumRegistry<SchemeKind>& scheme_kinds();
 std::string to_string(SchemeKind kind);
 SchemeKind parse_scheme(const std::string& text);
 bool is_implicit(SchemeKind kind);
 
 /// How the residual r = (new value - value used) of one datum is measured against its limit:
-/// absolute |r| <= limit, relative |r| <= limit |new value|, residual-relative |r_k| <= limit |r_0|
+/// absolute |r| <= limit, relative |r| <= limit |new value|, residual_relative |r_k| <= limit |r_0|
 /// (r_0: the first iteration of the step). |.| is the Euclidean norm.
 enum class MeasureKind { absolute, relative, residual_relative };
-/// "absolute", "relative", "residual-relative".
+/// The spellings of the convergence measures (coupling.measure, [[coupling.convergence]] measure).
+const io::EnumRegistry<MeasureKind>& measure_kinds();
 std::string to_string(MeasureKind kind);
 MeasureKind parse_measure(const std::string& text);
 
@@ -37,6 +40,7 @@ struct ConvergenceMeasure {
 };
 
 enum class OnNonConvergence { stop, warn };
+const io::EnumRegistry<OnNonConvergence>& on_nonconvergence_kinds();
 std::string to_string(OnNonConvergence action);
 OnNonConvergence parse_on_nonconvergence(const std::string& text);
 

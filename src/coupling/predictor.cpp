@@ -7,23 +7,20 @@
 
 namespace bfsi::coupling {
 
+const io::EnumRegistry<PredictorKind>& predictor_kinds() {
+  static const io::EnumRegistry<PredictorKind> registry(
+      "coupling predictor", {{PredictorKind::constant, "constant", "the last accepted value"},
+                             {PredictorKind::linear, "linear", "linear extrapolation of the last two"},
+                             {PredictorKind::quadratic, "quadratic", "quadratic extrapolation of the last three"}});
+  return registry;
+}
+
 std::string to_string(PredictorKind kind) {
-  switch (kind) {
-    case PredictorKind::constant:
-      return "constant";
-    case PredictorKind::linear:
-      return "linear";
-    case PredictorKind::quadratic:
-      return "quadratic";
-  }
-  return "?";
+  return predictor_kinds().name(kind);
 }
 
 PredictorKind parse_predictor(const std::string& text) {
-  for (const auto kind : {PredictorKind::constant, PredictorKind::linear, PredictorKind::quadratic}) {
-    if (to_string(kind) == text) return kind;
-  }
-  throw core::InputError(fmt::format("coupling predictor '{}': expected one of constant, linear, quadratic", text));
+  return predictor_kinds().parse(text);
 }
 
 void Predictor::push(double time, const DataMap& values) {

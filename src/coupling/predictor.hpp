@@ -6,11 +6,13 @@
 
 #include "coupling/participant.hpp"
 #include "io/checkpoint.hpp"
+#include "io/enum_registry.hpp"
 
 namespace bfsi::coupling {
 
 enum class PredictorKind { constant, linear, quadratic };
-/// "constant", "linear", "quadratic".
+/// The spellings of the predictors (coupling.predictor).
+const io::EnumRegistry<PredictorKind>& predictor_kinds();
 std::string to_string(PredictorKind kind);
 PredictorKind parse_predictor(const std::string& text);
 

@@ -31,7 +31,7 @@ struct FractionInfo {
 
 /// A design: one row per run, in run order.
 struct Design {
-  std::string type;  ///< "full-factorial", "taguchi-L8", "ccd-circumscribed", ...
+  std::string type;  ///< "full_factorial", "taguchi_L8", "ccd_circumscribed", ...
   std::vector<Factor> factors;
   Matrix coded;                         ///< n_runs x n_factors, coded units
   Matrix natural;                       ///< n_runs x n_factors, natural units

@@ -48,21 +48,23 @@ double number(const std::string& text, const std::string& spec) {
 
 }  // namespace
 
-std::vector<std::string> distribution_kinds() {
-  return {"uniform", "normal", "truncated-normal", "lognormal"};
+const io::EnumRegistry<DistributionKind>& distribution_kinds() {
+  static const io::EnumRegistry<DistributionKind> registry(
+      "distribution",
+      {{DistributionKind::uniform, "uniform", "uniform over [low, high]"},
+       {DistributionKind::normal, "normal", "normal (mean, sd)"},
+       {DistributionKind::truncated_normal, "truncated_normal", "the normal (mean, sd) cut to [low, high]"},
+       {DistributionKind::lognormal, "lognormal", "lognormal with this mean and sd"}},
+      {{"truncated-normal", DistributionKind::truncated_normal}});
+  return registry;
 }
 
 std::string to_string(DistributionKind kind) {
-  return distribution_kinds()[static_cast<std::size_t>(kind)];
+  return distribution_kinds().name(kind);
 }
 
 DistributionKind parse_distribution_kind(std::string_view text) {
-  const auto kinds = distribution_kinds();
-  for (std::size_t i = 0; i < kinds.size(); ++i) {
-    if (kinds[i] == text) return static_cast<DistributionKind>(i);
-  }
-  throw core::InputError(fmt::format("unknown distribution '{}': one of {}{}", text, fmt::join(kinds, ", "),
-                                     core::did_you_mean(core::closest_match(text, kinds))));
+  return distribution_kinds().parse(text);
 }
 
 double Distribution::quantile(double p) const {
@@ -145,7 +147,7 @@ std::string Distribution::describe() const {
     case DistributionKind::lognormal:
       return fmt::format("{}(mean {}, sd {})", to_string(kind), core::format_number(mean), core::format_number(sd));
     case DistributionKind::truncated_normal:
-      return fmt::format("truncated-normal(mean {}, sd {}, [{}, {}])", core::format_number(mean),
+      return fmt::format("truncated_normal(mean {}, sd {}, [{}, {}])", core::format_number(mean),
                          core::format_number(sd), core::format_number(low), core::format_number(high));
   }
   return "";
@@ -170,17 +172,20 @@ void check_distribution(const Distribution& d, const std::string& what) {
   if (d.kind == DistributionKind::lognormal && !(d.mean > 0))
     throw core::InputError(fmt::format("{}: lognormal needs mean > 0", what));
   if (d.kind == DistributionKind::truncated_normal && d.cdf(d.high) <= 0.0)
-    throw core::InputError(fmt::format("{}: truncated-normal leaves no probability in [low, high]", what));
+    throw core::InputError(fmt::format("{}: truncated_normal leaves no probability in [low, high]", what));
 }
 
 void add_distribution_keys(io::Schema& factor_table) {
+  // Empty: not given (uniform over [low, high]).
+  io::ChoiceList choices = distribution_kinds().choices();
+  choices.choices.insert(choices.choices.begin(), {"", "not given: uniform over [low, high]"});
   factor_table.add_string("distribution", "")
-      .choices({"", "uniform", "normal", "truncated-normal", "lognormal"})
-      .doc("Distribution of an uncertain factor (sensitivity, monte-carlo designs); empty: uniform over [low, high]");
+      .choices(std::move(choices))
+      .doc("Distribution of an uncertain factor (sensitivity, monte_carlo designs)");
   factor_table.add_real("mean", std::nan(""))
-      .doc("Mean of a normal or lognormal factor (of the parent normal for truncated-normal), natural units");
+      .doc("Mean of a normal or lognormal factor (of the parent normal for truncated_normal), natural units");
   factor_table.add_real("sd", std::nan(""))
-      .doc("Standard deviation of a normal or lognormal factor (of the parent normal for truncated-normal)");
+      .doc("Standard deviation of a normal or lognormal factor (of the parent normal for truncated_normal)");
 }
 
 Distribution distribution_from_table(const io::Case& table, const Factor& factor) {
@@ -192,7 +197,7 @@ Distribution distribution_from_table(const io::Case& table, const Factor& factor
     return uniform_over(factor);
   }
   Distribution d;
-  d.kind = parse_distribution_kind(name);
+  d.kind = distribution_kinds().parse(table, "distribution");
   for (const char* key : {"mean", "sd"}) {
     if (!table.is_set(key) || !std::isfinite(table.real(key)))
       throw core::InputError(table.describe("distribution", fmt::format("{} needs '{}'", name, key)));

@@ -13,12 +13,11 @@ namespace bfsi::doe {
 /// The kinds of distribution a factor can have.
 enum class DistributionKind { uniform, normal, truncated_normal, lognormal };
 
-/// "uniform", "normal", "truncated-normal", "lognormal".
+/// The spellings of the distributions ("truncated-normal" is read as truncated_normal, with a warning).
+const io::EnumRegistry<DistributionKind>& distribution_kinds();
 std::string to_string(DistributionKind kind);
 /// Parses a name of to_string(); throws core::InputError with a "did you mean".
 DistributionKind parse_distribution_kind(std::string_view text);
-/// Every name parse_distribution_kind() accepts.
-std::vector<std::string> distribution_kinds();
 
 /// A factor's distribution in natural units. `mean` and `sd` are the mean and standard deviation of
 /// the variable itself for normal and lognormal; for the truncated normal they are those of the parent
@@ -34,7 +33,7 @@ struct Distribution {
   double quantile(double p) const;
   /// P(X <= x).
   double cdf(double x) const;
-  /// The mean of the distribution (of the truncated one for truncated-normal).
+  /// The mean of the distribution (of the truncated one for truncated_normal).
   double expected() const;
   /// The standard deviation of the distribution.
   double standard_deviation() const;
@@ -55,7 +54,7 @@ void add_distribution_keys(io::Schema& factor_table);
 /// [low, high] when `distribution` is not set. Throws core::InputError naming the file, line and key.
 Distribution distribution_from_table(const io::Case& table, const Factor& factor);
 
-/// Parses "L=normal:0.45:0.005", "M=uniform:0.3:0.5", "W=truncated-normal:0.02:0.001:0.018:0.022",
+/// Parses "L=normal:0.45:0.005", "M=uniform:0.3:0.5", "W=truncated_normal:0.02:0.001:0.018:0.022",
 /// "CG=lognormal:0.1:0.002" (mean, sd[, low, high]); returns the factor name and its distribution.
 std::pair<std::string, Distribution> parse_distribution(const std::string& spec);
 

@@ -67,14 +67,19 @@ void check_factor(Factor& factor, const std::string& where) {
 
 }  // namespace
 
+const io::EnumRegistry<Coding>& codings() {
+  static const io::EnumRegistry<Coding> registry(
+      "coding", {{Coding::linear, "linear", "x = (v - centre) / half_range"},
+                 {Coding::log, "log", "linear in log v (positive ranges spanning decades)"}});
+  return registry;
+}
+
 std::string to_string(Coding coding) {
-  return coding == Coding::log ? "log" : "linear";
+  return codings().name(coding);
 }
 
 Coding parse_coding(std::string_view text) {
-  if (text == "linear") return Coding::linear;
-  if (text == "log") return Coding::log;
-  throw core::InputError(fmt::format("coding '{}': expected linear or log", text));
+  return codings().parse(text);
 }
 
 bool Factor::has_range() const {
@@ -172,7 +177,9 @@ io::Schema factor_schema() {
   element.add_real("low", std::nan("")).doc("Natural value at coded -1 (with levels: their smallest if not given)");
   element.add_real("high", std::nan("")).doc("Natural value at coded +1 (with levels: their largest if not given)");
   element.add_reals("levels", {}).doc("Explicit natural levels (mixed-level and Taguchi designs)");
-  element.add_string("coding", "linear").choices({"linear", "log"}).doc("Map between natural and coded values");
+  element.add_string("coding", to_string(Coding::linear))
+      .choices(codings())
+      .doc("Map between natural and coded values");
   return element;
 }
 
@@ -188,7 +195,7 @@ Factor factor_from_table(const io::Case& table) {
   factor.name = table.string("name");
   factor.unit = table.string("unit");
   factor.levels = table.reals("levels");
-  factor.coding = parse_coding(table.string("coding"));
+  factor.coding = codings().parse(table, "coding");
   factor.low = table.real("low");
   factor.high = table.real("high");
   const std::string where = table.describe("name", "");

@@ -14,7 +14,8 @@ namespace bfsi::doe {
 /// How natural values map onto the coded interval [-1, +1].
 enum class Coding { linear, log };
 
-/// "linear" or "log".
+/// The spellings of the codings ([[factor]] coding).
+const io::EnumRegistry<Coding>& codings();
 std::string to_string(Coding coding);
 /// Parses "linear" or "log"; throws core::InputError otherwise.
 Coding parse_coding(std::string_view text);

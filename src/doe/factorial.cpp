@@ -148,7 +148,7 @@ Design full_factorial(std::vector<Factor> factors, const DesignOptions& options)
   for (Eigen::Index i = 0; i < n; ++i) {
     for (Eigen::Index j = 0; j < k; ++j) coded(i, j) = ((i >> j) & 1) ? 1.0 : -1.0;
   }
-  return finish_design(fmt::format("full-factorial 2^{}", k), std::move(factors), coded,
+  return finish_design(fmt::format("full_factorial 2^{}", k), std::move(factors), coded,
                        std::vector<std::string>(static_cast<std::size_t>(n), "factorial"), options);
 }
 
@@ -172,7 +172,7 @@ Design general_factorial(std::vector<Factor> factors, const DesignOptions& optio
     }
   }
   for (const auto& f : factors) levels_text += (levels_text.empty() ? "" : " x ") + std::to_string(f.n_levels());
-  return finish_design("general-factorial " + levels_text, std::move(factors), coded,
+  return finish_design("general_factorial " + levels_text, std::move(factors), coded,
                        std::vector<std::string>(n, "factorial"), options, &natural);
 }
 
@@ -268,7 +268,7 @@ Design fractional_factorial(std::vector<Factor> factors, const std::vector<std::
       coded(i, static_cast<Eigen::Index>(generated[g])) = value;
     }
   }
-  Design design = finish_design(fmt::format("fractional-factorial 2^({}-{})", k, p), std::move(factors), coded,
+  Design design = finish_design(fmt::format("fractional_factorial 2^({}-{})", k, p), std::move(factors), coded,
                                 std::vector<std::string>(static_cast<std::size_t>(n), "factorial"), options);
   design.fraction = std::move(info);
   return design;

@@ -271,7 +271,7 @@ Design from_array(std::vector<Factor> factors, const OrthogonalArray& array, std
 Design taguchi(std::vector<Factor> factors, const std::string& array_name, std::vector<int> columns,
                const DesignOptions& options) {
   const OrthogonalArray array = taguchi_array(array_name);
-  return from_array(std::move(factors), array, std::move(columns), options, "taguchi-" + array.name);
+  return from_array(std::move(factors), array, std::move(columns), options, "taguchi_" + array.name);
 }
 
 Design plackett_burman(std::vector<Factor> factors, std::size_t n_runs, const DesignOptions& options) {
@@ -287,7 +287,7 @@ Design plackett_burman(std::vector<Factor> factors, std::size_t n_runs, const De
       throw core::InputError(fmt::format("Plackett-Burman designs here take up to 23 factors, not {}", k));
   }
   const OrthogonalArray array = plackett_burman_array(n_runs);
-  return from_array(std::move(factors), array, {}, options, fmt::format("plackett-burman {}", n_runs));
+  return from_array(std::move(factors), array, {}, options, fmt::format("plackett_burman {}", n_runs));
 }
 
 }  // namespace bfsi::doe

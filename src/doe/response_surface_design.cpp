@@ -63,7 +63,7 @@ Design central_composite(std::vector<Factor> factors, const CcdOptions& ccd, con
   }
   for (int c = 0; c < ccd.center_points; ++c) types.push_back("center");
   Design design =
-      finish_design(fmt::format("ccd-{}", to_string(ccd.variant)), std::move(factors), coded, types, options);
+      finish_design(fmt::format("ccd_{}", to_string(ccd.variant)), std::move(factors), coded, types, options);
   design.notes.push_back(fmt::format("alpha = {:.6g} ({}); factorial part {}", alpha,
                                      ccd.alpha > 0 || ccd.variant == CcdVariant::face_centred ? "given" : "rotatable",
                                      cube.type));
@@ -103,7 +103,7 @@ Design box_behnken(std::vector<Factor> factors, int center_points, const DesignO
   }
   std::vector<std::string> types(n_edges, "edge");
   types.resize(rows.size(), "center");
-  return finish_design("box-behnken", std::move(factors), coded, types, options);
+  return finish_design("box_behnken", std::move(factors), coded, types, options);
 }
 
 }  // namespace bfsi::doe

@@ -35,10 +35,6 @@ void note_distributions(Design& design, const std::vector<Distribution>& distrib
 
 }  // namespace
 
-std::vector<std::string> sensitivity_design_types() {
-  return {"sensitivity", "morris", "morris-radial", "monte-carlo", "quasi-monte-carlo"};
-}
-
 std::vector<Distribution> distributions_or_uniform(const std::vector<Factor>& factors,
                                                    const std::vector<Distribution>& given) {
   if (!given.empty()) {
@@ -74,7 +70,7 @@ Design morris_design(std::vector<Factor> factors, const MorrisOptions& options) 
   Matrix unit = morris_design(factors.size(), options);
   // The trajectory grid includes 0 and 1; the quantile of a uniform is exact there.
   const std::string kind = to_string(options.scheme);
-  Design design = from_unit(options.scheme == MorrisScheme::trajectory ? "morris" : "morris-radial", std::move(factors),
+  Design design = from_unit(options.scheme == MorrisScheme::trajectory ? "morris" : "morris_radial", std::move(factors),
                             unit, dists, std::vector<std::string>(static_cast<std::size_t>(unit.rows()), kind));
   design.notes.push_back(options.scheme == MorrisScheme::trajectory
                              ? fmt::format("Morris: {} trajectories of k + 1 runs, {} levels, seed {}",

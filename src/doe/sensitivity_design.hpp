@@ -11,9 +11,6 @@
 
 namespace bfsi::doe {
 
-/// The design types of this file: sensitivity, morris, morris-radial, monte-carlo, quasi-monte-carlo.
-std::vector<std::string> sensitivity_design_types();
-
 /// A Saltelli sample of `n_base` base points (N (k + 2) runs, N (2k + 2) with second order): unit points
 /// through each factor's distribution (uniform over its range when `distributions` is empty). Point types
 /// "A", "B", "AB_i", "BA_i". The run order is the layout's and must stay so.

@@ -92,7 +92,7 @@ Design latin_hypercube(std::vector<Factor> factors, std::size_t n_runs, bool max
   }
   const Matrix coded = (2.0 * unit).array() - 1.0;
   Design design =
-      finish_design(maximin ? "lhs-maximin" : "lhs", std::move(factors), coded, sample_types(n_runs), options);
+      finish_design(maximin ? "lhs_maximin" : "lhs", std::move(factors), coded, sample_types(n_runs), options);
   design.notes.push_back(
       fmt::format("seed {}; smallest distance between points {:.4g} (coded units)", seed, min_distance(coded)));
   return design;

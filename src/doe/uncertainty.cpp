@@ -119,15 +119,27 @@ std::pair<std::vector<double>, std::vector<double>> empirical_cdf(const std::vec
   return {x, p};
 }
 
+const io::EnumRegistry<SamplingMethod>& sampling_methods() {
+  static const io::EnumRegistry<SamplingMethod> registry(
+      "sampling method",
+      {{SamplingMethod::monte_carlo, "monte_carlo", "pseudo-random samples"},
+       {SamplingMethod::quasi_monte_carlo, "quasi_monte_carlo", "scrambled Sobol' points"}},
+      {{"mc", SamplingMethod::monte_carlo},
+       {"qmc", SamplingMethod::quasi_monte_carlo},
+       {"monte-carlo", SamplingMethod::monte_carlo},
+       {"quasi-monte-carlo", SamplingMethod::quasi_monte_carlo}});
+  return registry;
+}
+
 std::string to_string(SamplingMethod method) {
-  return method == SamplingMethod::monte_carlo ? "monte-carlo" : "quasi-monte-carlo";
+  return sampling_methods().name(method);
 }
 
 SamplingMethod parse_sampling_method(const std::string& text) {
-  if (text == "mc" || text == "monte-carlo") return SamplingMethod::monte_carlo;
-  if (text == "qmc" || text == "quasi-monte-carlo") return SamplingMethod::quasi_monte_carlo;
-  throw core::InputError(
-      fmt::format("unknown sampling method '{}': monte-carlo (mc) or quasi-monte-carlo (qmc)", text));
+  // mc and qmc are short forms, not old spellings: no warning.
+  if (text == "mc") return SamplingMethod::monte_carlo;
+  if (text == "qmc") return SamplingMethod::quasi_monte_carlo;
+  return sampling_methods().parse(text);
 }
 
 }  // namespace bfsi::doe

@@ -67,9 +67,10 @@ UncertaintySummary summarize(const std::string& response, const std::vector<doub
 /// The sorted finite values and their plotting positions i / n: the empirical CDF.
 std::pair<std::vector<double>, std::vector<double>> empirical_cdf(const std::vector<double>& y);
 
-/// "monte-carlo" or "quasi-monte-carlo".
+/// The spellings of the sampling methods: monte_carlo, quasi_monte_carlo.
+const io::EnumRegistry<SamplingMethod>& sampling_methods();
 std::string to_string(SamplingMethod method);
-/// Parses "mc", "monte-carlo", "qmc", "quasi-monte-carlo"; throws core::InputError.
+/// Parses "mc", "monte_carlo", "qmc", "quasi_monte_carlo"; throws core::InputError.
 SamplingMethod parse_sampling_method(const std::string& text);
 
 }  // namespace bfsi::doe

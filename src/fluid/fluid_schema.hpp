@@ -8,6 +8,12 @@
 
 namespace bfsi::fluid {
 
+/// The fluid models fluid.model names.
+enum class FluidModelKind { quasi_steady, fv, none };
+const io::EnumRegistry<FluidModelKind>& fluid_model_kinds();
+/// The fluid model of a case.
+FluidModelKind fluid_model_kind(const io::Case& config);
+
 /// Declares [fluid] (the model choice and the free stream) and each model's subsections.
 void declare_schema(io::Schema& schema);
 

@@ -9,8 +9,11 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <variant>
 #include <vector>
+
+#include "io/enum_registry.hpp"
 
 namespace bfsi::io {
 
@@ -37,7 +40,7 @@ struct KeySpec {
   std::optional<double> max;           ///< inclusive upper bound
   bool min_exclusive = false;
   bool max_exclusive = false;
-  std::vector<std::string> choices;       ///< allowed strings (empty: any)
+  ChoiceList choices;                     ///< allowed strings with their docs and old spellings (empty: any)
   std::optional<std::size_t> min_size;    ///< arrays: least number of elements
   std::string unit;                       ///< SI unit, "-" for dimensionless, "" for none
   std::string doc;                        ///< one line
@@ -49,6 +52,8 @@ struct KeySpec {
 
 /// A set of keys, grouped in sections. Each part of bfsi declares its own keys next to the code
 /// that reads them (a `declare_schema(Schema&)` function) and the CLI composes them.
+/// A Schema shares its declarations with its copies (copy on write): copying one, and loading a case
+/// (whose Case keeps its schema), costs a reference count, not a copy of every key.
 class Schema {
  public:
   /// Fluent setter of the optional parts of one key.
@@ -60,7 +65,12 @@ class Schema {
     KeyBuilder& max(double hi);
     KeyBuilder& positive();  ///< > 0
     KeyBuilder& non_negative();
-    KeyBuilder& choices(std::vector<std::string> allowed);
+    KeyBuilder& choices(ChoiceList allowed);
+    /// The spellings, docs and old spellings of an enumerated value.
+    template <class E>
+    KeyBuilder& choices(const EnumRegistry<E>& registry) {
+      return choices(registry.choices());
+    }
     KeyBuilder& min_size(std::size_t n);
     KeyBuilder& unit(std::string unit);
     KeyBuilder& doc(std::string doc);
@@ -87,8 +97,11 @@ class Schema {
   void add_check(std::function<void(const Case&)> check);
 
   const KeySpec* find(const std::string& path) const;
-  const std::vector<KeySpec>& keys() const { return keys_; }
-  const std::vector<std::pair<std::string, std::string>>& sections() const { return sections_; }
+  const std::vector<KeySpec>& keys() const { return data_->keys; }
+  const std::vector<std::pair<std::string, std::string>>& sections() const { return data_->sections; }
+  const std::vector<std::function<void(const Case&)>>& checks() const { return data_->checks; }
+  /// True if `other` shares this schema's declarations (a copy not modified since).
+  bool shares_with(const Schema& other) const { return data_ == other.data_; }
   bool has_section(const std::string& path) const;
 
   /// Reads and validates a case file; `overrides` are "key=value" strings (--set).
@@ -101,10 +114,16 @@ class Schema {
   std::string reference_markdown(const std::string& section = "") const;
 
  private:
+  struct Data {
+    std::vector<KeySpec> keys;
+    std::unordered_map<std::string, std::size_t> index;  ///< path -> position in keys
+    std::vector<std::pair<std::string, std::string>> sections;
+    std::vector<std::function<void(const Case&)>> checks;
+  };
   KeyBuilder add(const std::string& path, ValueType type, std::optional<Value> default_value);
-  std::vector<KeySpec> keys_;
-  std::vector<std::pair<std::string, std::string>> sections_;
-  std::vector<std::function<void(const Case&)>> checks_;
+  /// The declarations, unshared first if a copy shares them.
+  Data& data();
+  std::shared_ptr<Data> data_ = std::make_shared<Data>();
 };
 
 /// A validated case: every key of its schema with its value (set in the file or the default).
@@ -128,7 +147,7 @@ class Case {
   /// The line of the file that set the key, 0 if it came from a default or an override.
   int line(const std::string& path) const;
   const std::string& source() const { return source_; }
-  const Schema& schema() const { return *schema_; }
+  const Schema& schema() const { return schema_; }
 
   /// An input error about one key: "FILE:LINE: key = value: message".
   std::string describe(const std::string& path, const std::string& message) const;
@@ -141,7 +160,8 @@ class Case {
 
  private:
   friend class Schema;
-  std::shared_ptr<const Schema> schema_;
+  friend struct CaseBuilder;
+  Schema schema_;  ///< shares the declarations of the schema that loaded it
   std::string source_;
   std::map<std::string, Value> values_;
   std::map<std::string, std::vector<Case>> tables_;

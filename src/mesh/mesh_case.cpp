@@ -15,6 +15,40 @@ namespace bfsi::mesh {
 
 namespace {
 
+/// The cells of the plate meshes (Gmsh recombines triangles into quadrilaterals where it can).
+const io::EnumRegistry<CellType>& plate_cell_types() {
+  static const io::EnumRegistry<CellType> registry(
+      "cell type", {{CellType::triangle, "triangle", ""},
+                    {CellType::quadrilateral, "quadrilateral",
+                     "recombined where Gmsh can (a few triangles may stay); not with boundary layers"}});
+  return registry;
+}
+
+/// The cells the box generator makes.
+const io::EnumRegistry<CellType>& box_cell_types() {
+  static const io::EnumRegistry<CellType> registry("cell type", {{CellType::triangle, "triangle", "2D"},
+                                                                 {CellType::quadrilateral, "quadrilateral", "2D"},
+                                                                 {CellType::tetrahedron, "tetrahedron", "3D"},
+                                                                 {CellType::prism, "prism", "3D"},
+                                                                 {CellType::hexahedron, "hexahedron", "3D"}});
+  return registry;
+}
+
+enum class MeshSource { box, channel_cylinder, naca0012, square_flap, turek_hron, capsule_strip, flat_plate, file };
+
+const io::EnumRegistry<MeshSource>& mesh_sources() {
+  static const io::EnumRegistry<MeshSource> registry(
+      "mesh.source", {{MeshSource::box, "box", "[mesh.box]"},
+                      {MeshSource::channel_cylinder, "channel_cylinder", "[mesh.channel_cylinder]"},
+                      {MeshSource::naca0012, "naca0012", "[mesh.naca0012]"},
+                      {MeshSource::square_flap, "square_flap", "[mesh.square_flap]"},
+                      {MeshSource::turek_hron, "turek_hron", "[mesh.turek_hron]"},
+                      {MeshSource::capsule_strip, "capsule_strip", "[mesh.capsule_strip]"},
+                      {MeshSource::flat_plate, "flat_plate", "[mesh.flat_plate]"},
+                      {MeshSource::file, "file", "mesh.file"}});
+  return registry;
+}
+
 std::filesystem::path relative_to_case(const io::Case& config, const std::string& file) {
   std::filesystem::path path(file);
   if (path.is_absolute() || config.source().empty()) return path;
@@ -43,10 +77,7 @@ void declare_plate_mesh_keys(io::Schema& schema, const std::string& prefix, cons
       .doc("Quadrilateral layers on " + body + " and " + plate + " (0: none)");
   schema.add_real(prefix + ".first_layer", d.first_layer).positive().unit("m").doc("Height of the first layer");
   schema.add_real(prefix + ".layer_ratio", d.layer_ratio).min(1.0).unit("-").doc("Growth ratio of the layer heights");
-  schema.add_string(prefix + ".cell", "triangle")
-      .choices({"triangle", "quadrilateral"})
-      .doc(
-          "triangle, or quadrilateral: recombined where Gmsh can (a few triangles may stay); not with boundary layers");
+  schema.add_string(prefix + ".cell", to_string(CellType::triangle)).choices(plate_cell_types()).doc("Cell type");
 }
 
 PlateMeshOptions plate_mesh_options(const io::Case& config, const std::string& prefix) {
@@ -59,25 +90,16 @@ PlateMeshOptions plate_mesh_options(const io::Case& config, const std::string& p
   o.boundary_layers = static_cast<int>(config.integer(prefix + ".boundary_layers"));
   o.first_layer = config.real(prefix + ".first_layer");
   o.layer_ratio = config.real(prefix + ".layer_ratio");
-  o.quadrilaterals = config.string(prefix + ".cell") == "quadrilateral";
+  o.quadrilaterals = plate_cell_types().parse(config, prefix + ".cell") == CellType::quadrilateral;
   return o;
-}
-
-CellType parse_cell_type(const std::string& name) {
-  for (CellType t : {CellType::triangle, CellType::quadrilateral, CellType::tetrahedron, CellType::prism,
-                     CellType::pyramid, CellType::hexahedron}) {
-    if (to_string(t) == name) return t;
-  }
-  throw core::InputError(fmt::format("unknown cell type '{}'", name));
 }
 
 }  // namespace
 
 void declare_schema(io::Schema& schema) {
   schema.section("mesh", "The computational mesh: a parametric Gmsh geometry or a .msh file.");
-  schema.add_string("mesh.source", "box")
-      .choices(
-          {"box", "channel_cylinder", "naca0012", "square_flap", "turek_hron", "capsule_strip", "flat_plate", "file"})
+  schema.add_string("mesh.source", mesh_sources().name(MeshSource::box))
+      .choices(mesh_sources())
       .doc("Where the mesh comes from: a generator or mesh.file");
   schema.add_string("mesh.file", "").doc("Gmsh mesh file (.msh), relative to the case file; for source = file");
   schema.add_string("mesh.write_msh", "")
@@ -96,9 +118,7 @@ void declare_schema(io::Schema& schema) {
 
   schema.section("mesh.box", "A structured rectangle or box, patches xmin, xmax, ymin, ymax, zmin, zmax.");
   schema.add_integer("mesh.box.dim", 2).range(2, 3).doc("Dimension");
-  schema.add_string("mesh.box.cell", "triangle")
-      .choices({"triangle", "quadrilateral", "tetrahedron", "prism", "hexahedron"})
-      .doc("Cell type (2D: triangle, quadrilateral; 3D: tetrahedron, prism, hexahedron)");
+  schema.add_string("mesh.box.cell", to_string(CellType::triangle)).choices(box_cell_types()).doc("Cell type");
   schema.add_reals("mesh.box.origin", {0.0, 0.0, 0.0}).min_size(3).unit("m").doc("Lower corner x, y, z");
   schema.add_reals("mesh.box.length", {1.0, 1.0, 1.0}).min_size(3).min(0.0).unit("m").doc("Edge lengths x, y, z");
   schema.add_reals("mesh.box.cells", {16, 16, 1}).min_size(3).range(1, 1e5).doc("Cells along x, y, z");
@@ -215,21 +235,17 @@ namespace {
 
 /// The mesh of the case; a generator also writes it to `write_to` when that is not empty.
 MeshData build_mesh_data(const io::Case& config, const std::filesystem::path& write_to) {
-  const std::string& source = config.string("mesh.source");
-  if (source == "file") {
+  const MeshSource source = mesh_sources().parse(config, "mesh.source");
+  if (source == MeshSource::file) {
     const std::string& file = config.string("mesh.file");
     BFSI_REQUIRE(!file.empty(),
                  core::InputError(config.describe("mesh.file", "mesh.source = \"file\" needs mesh.file")));
     return read_msh(relative_to_case(config, file));
   }
-  if (source == "box") {
+  if (source == MeshSource::box) {
     BoxSpec spec;
     spec.dim = static_cast<int>(config.integer("mesh.box.dim"));
-    try {
-      spec.type = parse_cell_type(config.string("mesh.box.cell"));
-    } catch (const core::InputError& e) {
-      throw core::InputError(config.describe("mesh.box.cell", e.what()));
-    }
+    spec.type = box_cell_types().parse(config, "mesh.box.cell");
     const auto& origin = config.reals("mesh.box.origin");
     const auto& length = config.reals("mesh.box.length");
     const auto& cells = config.reals("mesh.box.cells");
@@ -252,7 +268,7 @@ MeshData build_mesh_data(const io::Case& config, const std::filesystem::path& wr
     }
     return data;
   }
-  if (source == "channel_cylinder") {
+  if (source == MeshSource::channel_cylinder) {
     ChannelCylinderSpec spec;
     spec.dim = static_cast<int>(config.integer("mesh.channel_cylinder.dim"));
     spec.length = config.real("mesh.channel_cylinder.length");
@@ -266,7 +282,7 @@ MeshData build_mesh_data(const io::Case& config, const std::filesystem::path& wr
     spec.layers = static_cast<int>(config.integer("mesh.channel_cylinder.layers"));
     return generate_channel_cylinder(spec, write_to);
   }
-  if (source == "square_flap") {
+  if (source == MeshSource::square_flap) {
     SquareFlapSpec spec;
     spec.length = config.real("mesh.square_flap.length");
     spec.height = config.real("mesh.square_flap.height");
@@ -278,7 +294,7 @@ MeshData build_mesh_data(const io::Case& config, const std::filesystem::path& wr
     spec.mesh = plate_mesh_options(config, "mesh.square_flap");
     return generate_square_flap(spec, write_to);
   }
-  if (source == "turek_hron") {
+  if (source == MeshSource::turek_hron) {
     TurekHronSpec spec;
     spec.length = config.real("mesh.turek_hron.length");
     spec.height = config.real("mesh.turek_hron.height");
@@ -290,7 +306,7 @@ MeshData build_mesh_data(const io::Case& config, const std::filesystem::path& wr
     spec.mesh = plate_mesh_options(config, "mesh.turek_hron");
     return generate_turek_hron(spec, write_to);
   }
-  if (source == "capsule_strip") {
+  if (source == MeshSource::capsule_strip) {
     CapsuleStripSpec spec;
     spec.body_length = config.real("mesh.capsule_strip.body_length");
     spec.body_diameter = config.real("mesh.capsule_strip.body_diameter");
@@ -300,7 +316,7 @@ MeshData build_mesh_data(const io::Case& config, const std::filesystem::path& wr
     spec.mesh = plate_mesh_options(config, "mesh.capsule_strip");
     return generate_capsule_strip(spec, write_to);
   }
-  if (source == "flat_plate") {
+  if (source == MeshSource::flat_plate) {
     FlatPlateSpec spec;
     spec.runup = config.real("mesh.flat_plate.runup");
     spec.length = config.real("mesh.flat_plate.length");

@@ -20,15 +20,20 @@
 
 namespace bfsi::sim {
 
-io::Schema case_schema() {
+namespace {
+
+io::Schema build_case_schema() {
   io::Schema schema;
   schema.section("case", "What the case is: its name and a description for reports.");
   schema.add_string("case.name", "").doc("Name of the case in reports; empty: the case file's name");
   schema.add_string("case.description", "").doc("One-line description of the case");
-  std::vector<std::string> names;
-  for (const auto& scenario : scenarios()) names.push_back(scenario.name);
+  // The scenarios are the registry of case.scenario: their names and docs are its choices.
+  io::ChoiceList names;
+  for (const auto& scenario : scenarios()) names.choices.push_back({scenario.name, scenario.doc});
   if (!names.empty()) {
-    schema.add_string("case.scenario", names.front()).choices(names).doc("Kind of simulation `bfsi run` performs");
+    schema.add_string("case.scenario", names.choices.front().name)
+        .choices(names)
+        .doc("Kind of simulation `bfsi run` performs");
   }
   // Each part declares its own sections next to the code that reads them.
   structure::declare_schema(schema);
@@ -56,6 +61,13 @@ io::Schema case_schema() {
                       core::format_number(start), core::format_number(end))));
     }
   });
+  return schema;
+}
+
+}  // namespace
+
+const io::Schema& case_schema() {
+  static const io::Schema schema = build_case_schema();
   return schema;
 }
 

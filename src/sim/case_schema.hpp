@@ -6,6 +6,6 @@
 namespace bfsi::sim {
 
 /// Every key a simulation case may set: [case] here, and the sections of each model's part.
-io::Schema case_schema();
+const io::Schema& case_schema();
 
 }  // namespace bfsi::sim

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/strings.hpp"
+#include "fluid/fluid_schema.hpp"
 #include "fluid/fv/vtu.hpp"
 #include "io/files.hpp"
 
@@ -99,7 +100,7 @@ GeometryOutput geometry_output_from_case(const io::Case& config, const std::stri
   output.frames = config.integer(frames_key);
   output.nose = config.real("body.cg_from_nose");
   output.base = output.nose - config.real("body.length");
-  const bool fv = config.string("fluid.model") == "fv";
+  const bool fv = fluid::fluid_model_kind(config) == fluid::FluidModelKind::fv;
   double diameter = config.real("body.diameter");
   if (diameter <= 0.0) {
     diameter = fv && config.string("mesh.source") == "capsule_strip"

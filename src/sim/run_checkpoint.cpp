@@ -42,9 +42,33 @@ std::map<std::string, std::string> parse_fingerprint(const std::string& text) {
   return keys;
 }
 
+/// The spec of a flattened key ("coupling.convergence[0].measure"), null if the schema has none.
+const io::KeySpec* spec_of(const io::Schema& schema, const std::string& key) {
+  const auto open = key.find('[');
+  if (open == std::string::npos) return schema.find(key);
+  const io::KeySpec* table = schema.find(key.substr(0, open));
+  const auto close = key.find("].", open);
+  if (table == nullptr || table->element == nullptr || close == std::string::npos) return nullptr;
+  return spec_of(*table->element, key.substr(close + 2));
+}
+
+/// A checkpoint written before an enumerated value was renamed records its old spelling
+/// ("implicit-serial"): it stands for the new one (implicit_serial), as it would when read from a file.
+void to_current_spellings(const io::Schema& schema, std::map<std::string, std::string>& keys) {
+  for (auto& [key, value] : keys) {
+    const io::KeySpec* spec = spec_of(schema, key);
+    if (spec == nullptr || spec->choices.empty() || value.size() < 2 || value.front() != '"') continue;
+    const std::string* name = spec->choices.resolve(value.substr(1, value.size() - 2));
+    if (name != nullptr) value = "\"" + *name + "\"";
+  }
+}
+
 /// The first difference between the case of a checkpoint and this one, "" if none.
-std::string case_difference(const std::string& checkpoint, const std::string& current) {
-  const auto there = parse_fingerprint(checkpoint), here = parse_fingerprint(current);
+std::string case_difference(const std::string& checkpoint, const io::Case& config) {
+  auto written = parse_fingerprint(checkpoint);
+  to_current_spellings(config.schema(), written);
+  const auto& there = written;
+  const auto here = parse_fingerprint(case_fingerprint(config));
   // Another scenario first: it differs in many keys, and that one says it all.
   const auto scenario_there = there.find("case.scenario"), scenario_here = here.find("case.scenario");
   if (scenario_there != there.end() && scenario_here != here.end() && scenario_there->second != scenario_here->second) {
@@ -141,7 +165,7 @@ std::string checkpoint_mismatch(const io::Case& config, const std::filesystem::p
   try {
     io::CheckpointReader in(file, kMagic, kWhat);
     const Header h = read_header(in);
-    return case_difference(h.fingerprint, case_fingerprint(config));
+    return case_difference(h.fingerprint, config);
   } catch (const core::InputError& e) {
     return e.what();
   }
@@ -163,7 +187,7 @@ std::string restart_refusal(const io::Case& config, const std::filesystem::path&
   try {
     io::CheckpointReader in(file, kMagic, kWhat);
     const Header h = read_header(in);
-    if (const std::string d = case_difference(h.fingerprint, case_fingerprint(config)); !d.empty()) {
+    if (const std::string d = case_difference(h.fingerprint, config); !d.empty()) {
       return fmt::format("{}: written for another case: {}; {}", file.string(), d, kOnlyEndTime);
     }
     if (!h.refusal.empty()) return fmt::format("{}: {}", file.string(), h.refusal);
@@ -194,7 +218,7 @@ RunCheckpoints::RunCheckpoints(const io::Case& config, const io::RunFolder& fold
 long RunCheckpoints::restore(long n_steps, const Load& load) {
   io::CheckpointReader in(file_, kMagic, kWhat);
   const Header h = read_header(in);
-  if (const std::string difference = case_difference(h.fingerprint, case_fingerprint(config_)); !difference.empty()) {
+  if (const std::string difference = case_difference(h.fingerprint, config_); !difference.empty()) {
     in.fail(fmt::format("written for another case: {}; {}", difference, kOnlyEndTime));
   }
   if (!h.refusal.empty()) in.fail(h.refusal);

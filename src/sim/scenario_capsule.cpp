@@ -12,6 +12,7 @@
 #include "core/strings.hpp"
 #include "coupling/coupling_scheme.hpp"
 #include "coupling/flying_body_participant.hpp"
+#include "fluid/fluid_schema.hpp"
 #include "io/files.hpp"
 #include "sim/coupled_models.hpp"
 #include "sim/responses.hpp"
@@ -33,7 +34,7 @@ void validate_capsule(const io::Case& config) {
   // Builds every model (the mesh too, for the finite-volume fluid) and checks the coupling's data; the
   // finite-volume fluid's initial data would be a whole steady solve, which the run does.
   CoupledModels models(config, config.boolean("capsule.with_strip"));
-  if (config.string("fluid.model") != "fv") models.scheme.initialize(0.0);
+  if (fluid::fluid_model_kind(config) != fluid::FluidModelKind::fv) models.scheme.initialize(0.0);
 }
 
 nlohmann::json run_capsule(const io::Case& config, const io::RunFolder& folder) {

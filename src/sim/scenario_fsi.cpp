@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "body/rigid_body.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "fluid/fluid_schema.hpp"
 #include "fluid/fv/fv_fluid_model.hpp"
 #include "io/files.hpp"
 #include "sim/coupled_models.hpp"
@@ -50,13 +52,13 @@ nlohmann::json to_json(const Cycle& c) {
 
 void check_fsi_case(const io::Case& config) {
   step_count(config, "simulation.end_time", "simulation.time_step");
-  const std::string& fluid = config.string("fluid.model");
-  if (fluid != "fv" && fluid != "none") {
+  const fluid::FluidModelKind fluid = fluid::fluid_model_kind(config);
+  if (fluid == fluid::FluidModelKind::quasi_steady) {
     throw core::InputError(config.describe("fluid.model",
                                            "scenario fsi couples its plate to the finite-volume fluid: set "
                                            "fluid.model = \"fv\" (or \"none\": the plate alone, the CSM tests)"));
   }
-  if (config.string("body.motion") != "fixed") {
+  if (body::body_motions().parse(config, "body.motion") != body::BodyMotion::fixed) {
     throw core::InputError(
         config.describe("body.motion", "scenario fsi holds the body at rest: set body.motion = \"fixed\""));
   }

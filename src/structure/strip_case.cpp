@@ -13,11 +13,9 @@ namespace bfsi::structure {
 
 void declare_schema(io::Schema& schema) {
   schema.section("strip", "The flexible strip clamped to the body: geometry, material, model and its discretisation.");
-  schema.add_string("strip.model", "modal")
-      .choices({"modal", "fe_modal", "nonlinear"})
-      .doc(
-          "modal: analytic Euler-Bernoulli modes (uniform strip); fe_modal: Hermite FE modes; nonlinear: "
-          "geometrically exact beam for large deflections");
+  schema.add_string("strip.model", to_string(StripModelKind::modal))
+      .choices(strip_model_kinds())
+      .doc("Structural model of the strip");
   schema.add_real("strip.length", 0.45).range(1e-4, 100.0).unit("m").doc("Length from the clamp to the free end");
   schema.add_real("strip.width", 0.02).range(1e-5, 10.0).unit("m").doc("Width at the root (span of the strip)");
   schema.add_real("strip.thickness", 1e-3).range(1e-7, 1.0).unit("m").doc("Thickness at the root");
@@ -56,11 +54,11 @@ void declare_schema(io::Schema& schema) {
   schema.add_integer("strip.segments", 40)
       .range(1, 1000)
       .doc("Equal segments along the strip: stations for loads and shapes, and FE elements");
-  schema.add_string("strip.integrator", "auto")
-      .choices({"auto", "exact", "generalized_alpha", "newmark"})
+  schema.add_string("strip.integrator", to_string(StripIntegrator::automatic))
+      .choices(strip_integrators())
       .doc(
-          "A strip alone: auto is exact for the modal models (loads linear over a step), newmark for nonlinear. "
-          "On a flying body the body's generalized-alpha step integrates the strips (body.rho_inf)");
+          "Time integrator of a strip alone (on a flying body the body's generalized-alpha step integrates the "
+          "strips, body.rho_inf)");
   schema.add_real("strip.rho_inf", 0.9)
       .range(0.0, 1.0)
       .unit("-")
@@ -74,8 +72,8 @@ void declare_schema(io::Schema& schema) {
 
 StripConfig strip_config_from_case(const io::Case& config) {
   StripConfig out;
-  out.model = parse_strip_model(config.string("strip.model"));
-  out.integrator = parse_strip_integrator(config.string("strip.integrator"));
+  out.model = strip_model_kinds().parse(config, "strip.model");
+  out.integrator = strip_integrators().parse(config, "strip.integrator");
   out.length = config.real("strip.length");
   const double width = config.real("strip.width"), thickness = config.real("strip.thickness");
   const double nu = config.real("strip.poisson");

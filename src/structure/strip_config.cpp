@@ -10,46 +10,38 @@
 
 namespace bfsi::structure {
 
+const io::EnumRegistry<StripModelKind>& strip_model_kinds() {
+  static const io::EnumRegistry<StripModelKind> registry(
+      "strip.model", {{StripModelKind::modal, "modal", "analytic Euler-Bernoulli modes (uniform strip)"},
+                      {StripModelKind::fe_modal, "fe_modal", "Hermite FE modes"},
+                      {StripModelKind::nonlinear, "nonlinear", "geometrically exact beam for large deflections"}});
+  return registry;
+}
+
+const io::EnumRegistry<StripIntegrator>& strip_integrators() {
+  static const io::EnumRegistry<StripIntegrator> registry(
+      "strip.integrator",
+      {{StripIntegrator::automatic, "auto", "exact for the modal models, newmark for nonlinear"},
+       {StripIntegrator::exact, "exact", "exact for loads linear over a step (modal models)"},
+       {StripIntegrator::generalized_alpha, "generalized_alpha", "generalized-alpha (strip.rho_inf)"},
+       {StripIntegrator::newmark, "newmark", "Newmark average acceleration"}});
+  return registry;
+}
+
 std::string to_string(StripModelKind kind) {
-  switch (kind) {
-    case StripModelKind::modal:
-      return "modal";
-    case StripModelKind::fe_modal:
-      return "fe_modal";
-    case StripModelKind::nonlinear:
-      return "nonlinear";
-  }
-  return "?";
+  return strip_model_kinds().name(kind);
 }
 
 std::string to_string(StripIntegrator integrator) {
-  switch (integrator) {
-    case StripIntegrator::automatic:
-      return "auto";
-    case StripIntegrator::exact:
-      return "exact";
-    case StripIntegrator::generalized_alpha:
-      return "generalized_alpha";
-    case StripIntegrator::newmark:
-      return "newmark";
-  }
-  return "?";
+  return strip_integrators().name(integrator);
 }
 
 StripModelKind parse_strip_model(const std::string& name) {
-  for (auto kind : {StripModelKind::modal, StripModelKind::fe_modal, StripModelKind::nonlinear}) {
-    if (to_string(kind) == name) return kind;
-  }
-  throw core::InputError(fmt::format("strip.model = \"{}\": use one of modal, fe_modal, nonlinear", name));
+  return strip_model_kinds().parse(name);
 }
 
 StripIntegrator parse_strip_integrator(const std::string& name) {
-  for (auto kind : {StripIntegrator::automatic, StripIntegrator::exact, StripIntegrator::generalized_alpha,
-                    StripIntegrator::newmark}) {
-    if (to_string(kind) == name) return kind;
-  }
-  throw core::InputError(
-      fmt::format("strip.integrator = \"{}\": use one of auto, exact, generalized_alpha, newmark", name));
+  return strip_integrators().parse(name);
 }
 
 double StripConfig::width_factor(double s) const {

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "io/enum_registry.hpp"
+
 namespace bfsi::structure {
 
 /// Which strip model runs (the value of strip.model).
@@ -21,6 +23,9 @@ enum class StripIntegrator {
   newmark             ///< Newmark average acceleration (trapezoidal rule, no numerical damping)
 };
 
+/// The spellings of strip.model and strip.integrator.
+const io::EnumRegistry<StripModelKind>& strip_model_kinds();
+const io::EnumRegistry<StripIntegrator>& strip_integrators();
 std::string to_string(StripModelKind kind);
 std::string to_string(StripIntegrator integrator);
 /// Parse the case-file strings; throw core::InputError listing the allowed values.

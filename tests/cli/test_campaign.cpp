@@ -90,7 +90,7 @@ TEST(Campaign, AFailedRunIsRecordedAndTheOthersGoOn) {
   // body.max_iterations = 1 cannot converge the body-strip step: those runs fail at run time.
   const auto file =
       write_campaign(dir, "[[campaign.factor]]\nname = \"N\"\nkey = \"body.max_iterations\"\nlevels = [1, 30]\n",
-                     "design = \"general-factorial\"\n");
+                     "design = \"general_factorial\"\n");
   const auto out = dir / "out";
   const pid_t pid = spawn({"doe", "run", file.string(), "--out", out.string()}, dir / "output.txt");
   EXPECT_EQ(wait_for(pid), 1) << slurp(dir / "output.txt");

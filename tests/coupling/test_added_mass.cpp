@@ -123,7 +123,7 @@ TEST(AddedMass, StrongCouplingEqualsTheMonolithicSolution) {
   }
   const Outcome parallel =
       run(problem(4.0, 8), strong(AccelerationKind::iqn_ils, SchemeKind::implicit_parallel), dt, 500);
-  std::printf("strong parallel iqn-ils, mu = 4: error %.2e, %.2f iterations/step\n", parallel.error,
+  std::printf("strong parallel iqn_ils, mu = 4: error %.2e, %.2f iterations/step\n", parallel.error,
               parallel.mean_iterations);
   EXPECT_LT(parallel.error, 1e-8);
 }

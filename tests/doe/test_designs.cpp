@@ -317,22 +317,27 @@ TEST(DesignBuilder, BuildsEveryTypeAndRejectsUnknown) {
   spec.runs = 12;
   spec.array = "L8";
   spec.fraction = 1;
-  for (const auto& type : design_types()) {
+  for (const auto& type : design_types().choices().names()) {
     SCOPED_TRACE(type);
     spec.type = type;
-    if (type == "general-factorial") {
+    if (type == "general_factorial") {
       spec.factors[0].levels = {-1, 0, 1};
     }
     const Design d = build_design(spec);
     EXPECT_GT(d.n_runs(), 0u);
     spec.factors = unit_factors(3);
   }
+  // The old spelling builds the same design.
+  spec.type = "full-factorial";
+  const Design old_spelling = build_design(spec);
+  spec.type = "full_factorial";
+  EXPECT_EQ(old_spelling.coded, build_design(spec).coded);
   spec.type = "full-factorail";
   try {
     build_design(spec);
     FAIL();
   } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("did you mean 'full-factorial'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("did you mean 'full_factorial'"), std::string::npos);
   }
 }
 

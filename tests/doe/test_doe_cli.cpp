@@ -34,16 +34,16 @@ const std::string kCase = std::string(BFSI_SOURCE_DIR) + "/cases/doe/paper_strip
 
 TEST(DoeCli, EveryDesignTypeRunsAndWritesItsCsv) {
   const std::vector<std::string> commands{
-      "-t full-factorial -f L=0.36:0.54 W=0.016:0.024 CG=0.08:0.12 --replicates 2 --center 3 --randomize --seed 5",
-      "-t general-factorial -f A=1,2,3 B=0:1",
-      "-t fractional-factorial -k 7 -p 3",
-      "-t fractional-factorial -k 5 --generators D=AB E=-AC",
-      "-t plackett-burman -k 11",
+      "-t full_factorial -f L=0.36:0.54 W=0.016:0.024 CG=0.08:0.12 --replicates 2 --center 3 --randomize --seed 5",
+      "-t general_factorial -f A=1,2,3 B=0:1",
+      "-t fractional_factorial -k 7 -p 3",
+      "-t fractional_factorial -k 5 --generators D=AB E=-AC",
+      "-t plackett_burman -k 11",
       "-t taguchi --array L9 -f A=1,2,3 B=1,2,3 C=1,2,3 --columns 1,2,4",
       "-t taguchi --array L8 -k 4 --columns 1,2,4,7",
       "-t ccd -k 3 --center 4 --ccd face",
-      "-t box-behnken -k 4",
-      "-t lhs-maximin -k 3 --runs 10 --seed 3",
+      "-t box_behnken -k 4",
+      "-t lhs_maximin -k 3 --runs 10 --seed 3",
       "-t sobol -k 2 --runs 16",
       "-t halton -k 2 --runs 16"};
   for (std::size_t i = 0; i < commands.size(); ++i) {
@@ -54,7 +54,7 @@ TEST(DoeCli, EveryDesignTypeRunsAndWritesItsCsv) {
     EXPECT_GT(table.n_rows(), 0u) << commands[i];
     EXPECT_TRUE(table.has_column("std_order"));
   }
-  const Result fraction = run("doe design -t fractional-factorial -k 4 -p 1");
+  const Result fraction = run("doe design -t fractional_factorial -k 4 -p 1");
   EXPECT_NE(fraction.out.find("I = ABCD"), std::string::npos) << fraction.out;
   EXPECT_NE(fraction.out.find("resolution: 4"), std::string::npos);
 }
@@ -108,26 +108,26 @@ TEST(DoeCli, MalformedInputsExitTwoWithOneLine) {
   const std::vector<std::string> bad{
       "doe",
       "doe design",
-      "doe design -t full-factorial",
+      "doe design -t full_factorial",
       "doe design -t full-factorail -k 2",
-      "doe design -t full-factorial -k 16",
-      "doe design -t full-factorial -f L=1:1",
-      "doe design -t full-factorial -f L=a:b",
-      "doe design -t full-factorial -f L",
-      "doe design -t fractional-factorial -k 4 --generators D=A",
-      "doe design -t fractional-factorial -k 4 -p 3",
-      "doe design -t fractional-factorial -k 12 -p 2",
+      "doe design -t full_factorial -k 16",
+      "doe design -t full_factorial -f L=1:1",
+      "doe design -t full_factorial -f L=a:b",
+      "doe design -t full_factorial -f L",
+      "doe design -t fractional_factorial -k 4 --generators D=A",
+      "doe design -t fractional_factorial -k 4 -p 3",
+      "doe design -t fractional_factorial -k 12 -p 2",
       "doe design -t taguchi --array L7 -k 2",
       "doe design -t taguchi --array L9 -k 2",
       "doe design -t taguchi --array L8 -k 2 --columns 1,9",
-      "doe design -t plackett-burman -k 30",
+      "doe design -t plackett_burman -k 30",
       "doe design -t ccd -k 1",
-      "doe design -t box-behnken -k 9",
+      "doe design -t box_behnken -k 9",
       "doe design -t lhs -k 2",
       "doe design -t lhs -k 2 --runs 1",
-      "doe design -t full-factorial -k 2 --replicates 0",
-      "doe design -t full-factorial --factors-file " + bad_toml,
-      "doe design -t full-factorial --factors-file /no/such.toml",
+      "doe design -t full_factorial -k 2 --replicates 0",
+      "doe design -t full_factorial --factors-file " + bad_toml,
+      "doe design -t full_factorial --factors-file /no/such.toml",
       "doe analyze",
       "doe analyze /no/such.csv -r y",
       "doe analyze " + data,

@@ -155,7 +155,7 @@ TEST(Distribution, QuantilesAndMomentsOfEachKind) {
 }
 
 TEST(Distribution, ParsesSpecsAndRejectsBadOnes) {
-  const auto [name, d] = parse_distribution("W=truncated-normal:0.02:0.001:0.018:0.022");
+  const auto [name, d] = parse_distribution("W=truncated_normal:0.02:0.001:0.018:0.022");
   EXPECT_EQ(name, "W");
   EXPECT_EQ(d.kind, DistributionKind::truncated_normal);
   EXPECT_DOUBLE_EQ(d.high, 0.022);
@@ -203,7 +203,7 @@ TEST(SensitivityDesigns, BuiltThroughTheBuilderWithDistributions) {
   ASSERT_TRUE(detect_saltelli_layout(d.coded).has_value());
   EXPECT_GE(d.natural.col(0).minCoeff(), 0.36);
   EXPECT_LE(d.natural.col(0).maxCoeff(), 0.54);
-  spec.type = "quasi-monte-carlo";
+  spec.type = "quasi_monte_carlo";
   spec.runs = 32;
   spec.distributions = {Distribution{DistributionKind::normal, 0.45, 0.01, 0, 0},
                         Distribution{DistributionKind::uniform, 0, 0, 0.38, 0.42}};

@@ -149,13 +149,13 @@ TEST(SensitivityCli, BadInputExitsWithTwoAndOneLine) {
   const std::string base = kSource + "/cases/capsule/with_strip.toml";
   const std::string factor = "[[campaign.factor]]\nname = \"L\"\nkey = \"strip.length\"\nlow = 0.36\nhigh = 0.54\n";
   std::ofstream(scratch() / "limit.toml")
-      << "[campaign]\nbase = \"" << base << "\"\ndesign = \"monte-carlo\"\nruns = 4\n"
+      << "[campaign]\nbase = \"" << base << "\"\ndesign = \"monte_carlo\"\nruns = 4\n"
       << "limits = [\"frequency_hz>3\"]\n"
       << factor;
   std::ofstream(scratch() / "morris.toml") << "[campaign]\nbase = \"" << base << "\"\ndesign = \"morris\"\nruns = 4\n"
                                            << factor << "distribution = \"normal\"\nmean = 0.45\nsd = 0.01\n";
   std::ofstream(scratch() / "nosd.toml") << "[campaign]\nbase = \"" << base
-                                         << "\"\ndesign = \"monte-carlo\"\nruns = 4\n"
+                                         << "\"\ndesign = \"monte_carlo\"\nruns = 4\n"
                                          << factor << "distribution = \"normal\"\nmean = 0.45\n";
   for (const char* name : {"limit.toml", "morris.toml", "nosd.toml"}) {
     const Result r = run("doe run " + (scratch() / name).string() + " --out " + (scratch() / "never").string());

@@ -78,7 +78,7 @@ TEST(SstKernels, SourcesAndTheProductionLimiter) {
 TEST(SstKernels, ParsesTheModelNames) {
   EXPECT_EQ(parse_turbulence_model("sst"), TurbulenceModel::sst);
   EXPECT_EQ(parse_turbulence_model("k_epsilon"), TurbulenceModel::k_epsilon);
-  EXPECT_EQ(turbulence_model_names(), (std::vector<std::string>{"none", "sst", "k_epsilon"}));
+  EXPECT_EQ(turbulence_models().choices().names(), (std::vector<std::string>{"none", "sst", "k_epsilon"}));
   EXPECT_EQ(to_string(parse_turbulence_model("none")), "none");
   EXPECT_THROW(parse_turbulence_model("k_omega"), core::InputError);
 }

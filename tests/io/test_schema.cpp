@@ -9,13 +9,21 @@
 namespace bfsi::io {
 namespace {
 
+enum class StripModel { modal, nonlinear };
+
+const EnumRegistry<StripModel>& strip_models() {
+  static const EnumRegistry<StripModel> registry(
+      "strip.model", {{StripModel::modal, "modal", ""}, {StripModel::nonlinear, "nonlinear", ""}});
+  return registry;
+}
+
 Schema test_schema() {
   Schema schema;
   schema.section("strip", "The strip");
   schema.add_real("strip.length", 0.45).range(0.01, 10.0).unit("m").doc("Length");
   schema.add_integer("strip.modes", 4).range(1, 50).doc("Number of modes");
   schema.add_bool("strip.enabled", true).doc("Has a strip");
-  schema.add_string("strip.model", "modal").choices({"modal", "nonlinear"}).doc("Model");
+  schema.add_string("strip.model", "modal").choices(strip_models()).doc("Model");
   schema.add_reals("strip.damping", {0.01}).non_negative().min_size(1).doc("Damping ratios");
   schema.add_real("body.mass", 1.0).positive().unit("kg").doc("Mass");
   Schema factor;

@@ -13,49 +13,27 @@
 
 namespace bfsi::fluid::fv {
 
-namespace {
-const std::vector<BoundaryType>& all_types() {
-  static const std::vector<BoundaryType> types{
-      BoundaryType::farfield,         BoundaryType::inflow_total,    BoundaryType::inflow_velocity,
-      BoundaryType::outflow_pressure, BoundaryType::slip_wall,       BoundaryType::symmetry,
-      BoundaryType::wall_adiabatic,   BoundaryType::wall_isothermal, BoundaryType::dirichlet};
-  return types;
+const io::EnumRegistry<BoundaryType>& boundary_types() {
+  static const io::EnumRegistry<BoundaryType> registry(
+      "boundary type",
+      {{BoundaryType::farfield, "farfield", "characteristic far field with the free stream"},
+       {BoundaryType::inflow_total, "inflow_total", "subsonic inflow: total pressure, total temperature, direction"},
+       {BoundaryType::inflow_velocity, "inflow_velocity", "subsonic inflow: velocity (profile) and temperature"},
+       {BoundaryType::outflow_pressure, "outflow_pressure", "subsonic outflow: static pressure"},
+       {BoundaryType::slip_wall, "slip_wall", "inviscid wall"},
+       {BoundaryType::symmetry, "symmetry", "symmetry plane"},
+       {BoundaryType::wall_adiabatic, "wall_adiabatic", "no-slip wall, no heat flux"},
+       {BoundaryType::wall_isothermal, "wall_isothermal", "no-slip wall at temperature"},
+       {BoundaryType::dirichlet, "dirichlet", "prescribed state (verification programs only)"}});
+  return registry;
 }
-}  // namespace
 
 std::string to_string(BoundaryType type) {
-  switch (type) {
-    case BoundaryType::farfield:
-      return "farfield";
-    case BoundaryType::inflow_total:
-      return "inflow_total";
-    case BoundaryType::inflow_velocity:
-      return "inflow_velocity";
-    case BoundaryType::outflow_pressure:
-      return "outflow_pressure";
-    case BoundaryType::slip_wall:
-      return "slip_wall";
-    case BoundaryType::symmetry:
-      return "symmetry";
-    case BoundaryType::wall_adiabatic:
-      return "wall_adiabatic";
-    case BoundaryType::wall_isothermal:
-      return "wall_isothermal";
-    case BoundaryType::dirichlet:
-      return "dirichlet";
-  }
-  return "unknown";
+  return boundary_types().name(type);
 }
 
 BoundaryType parse_boundary_type(const std::string& name) {
-  std::vector<std::string> names;
-  for (BoundaryType t : all_types()) {
-    if (to_string(t) == name) return t;
-    names.push_back(to_string(t));
-  }
-  const auto guess = core::closest_match(name, names);
-  throw core::InputError(
-      fmt::format("unknown boundary type '{}' ({}){}", name, fmt::join(names, ", "), core::did_you_mean(guess)));
+  return boundary_types().parse(name);
 }
 
 Primitive farfield_state(const Primitive& interior, const Primitive& freestream, const Vector3& n, double grid_speed,

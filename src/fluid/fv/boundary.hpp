@@ -4,6 +4,7 @@
 #include <string>
 
 #include "fluid/fv/gas.hpp"
+#include "io/enum_registry.hpp"
 
 namespace bfsi::fluid::fv {
 
@@ -19,6 +20,8 @@ enum class BoundaryType {
   dirichlet,         ///< prescribed state from a function of position and time (verification)
 };
 
+/// The spellings of the boundary types ([[fluid.fv.boundary]] type).
+const io::EnumRegistry<BoundaryType>& boundary_types();
 std::string to_string(BoundaryType type);
 /// Parses the case-file names above; throws core::InputError with the list otherwise.
 BoundaryType parse_boundary_type(const std::string& name);

@@ -59,7 +59,7 @@ class InflowVelocityCondition final : public BoundaryCondition {
   InflowVelocityCondition(const BoundarySpec& spec, const IdealGas& gas)
       : velocity_(spec.wall_velocity),
         temperature_(spec.temperature),
-        parabolic_(spec.profile == "parabolic"),
+        parabolic_(spec.profile == InflowProfile::parabolic),
         axis_(spec.profile_axis),
         low_(spec.profile_low),
         high_(spec.profile_high),

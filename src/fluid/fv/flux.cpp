@@ -10,25 +10,21 @@
 
 namespace bfsi::fluid::fv {
 
+const io::EnumRegistry<FluxScheme>& flux_schemes() {
+  static const io::EnumRegistry<FluxScheme> registry(
+      "flux scheme", {{FluxScheme::roe, "roe", "Roe's approximate Riemann solver (Harten's entropy fix)"},
+                      {FluxScheme::hllc, "hllc", "HLLC"},
+                      {FluxScheme::ausm_up, "ausm_up", "AUSM+-up (Liou 2006), all speeds"},
+                      {FluxScheme::rusanov, "rusanov", "Rusanov (local Lax-Friedrichs)"}});
+  return registry;
+}
+
 std::string to_string(FluxScheme scheme) {
-  switch (scheme) {
-    case FluxScheme::roe:
-      return "roe";
-    case FluxScheme::hllc:
-      return "hllc";
-    case FluxScheme::ausm_up:
-      return "ausm_up";
-    case FluxScheme::rusanov:
-      return "rusanov";
-  }
-  return "unknown";
+  return flux_schemes().name(scheme);
 }
 
 FluxScheme parse_flux_scheme(const std::string& name) {
-  for (FluxScheme s : {FluxScheme::roe, FluxScheme::hllc, FluxScheme::ausm_up, FluxScheme::rusanov}) {
-    if (to_string(s) == name) return s;
-  }
-  throw core::InputError(fmt::format("unknown flux scheme '{}' (roe, hllc, ausm_up, rusanov)", name));
+  return flux_schemes().parse(name);
 }
 
 State euler_flux(const Primitive& w, const Vector3& n, double grid_speed, const IdealGas& gas) {

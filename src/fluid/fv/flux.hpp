@@ -4,13 +4,16 @@
 #include <string>
 
 #include "fluid/fv/gas.hpp"
+#include "io/enum_registry.hpp"
 
 namespace bfsi::fluid::fv {
 
 enum class FluxScheme { roe, hllc, ausm_up, rusanov };
 
+/// The spellings of the flux schemes (fluid.fv.flux).
+const io::EnumRegistry<FluxScheme>& flux_schemes();
 std::string to_string(FluxScheme scheme);
-/// Parses "roe", "hllc", "ausm_up", "rusanov"; throws core::InputError otherwise.
+/// Parses a spelling of flux_schemes(); throws core::InputError otherwise.
 FluxScheme parse_flux_scheme(const std::string& name);
 
 /// Parameters of the flux functions.

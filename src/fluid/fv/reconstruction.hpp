@@ -4,9 +4,13 @@
 #include <algorithm>
 #include <string>
 
+#include "io/enum_registry.hpp"
+
 namespace bfsi::fluid::fv {
 
 enum class Limiter { none, barth_jespersen, venkatakrishnan };
+/// The spellings of the limiters (fluid.fv.limiter).
+const io::EnumRegistry<Limiter>& limiters();
 std::string to_string(Limiter limiter);
 Limiter parse_limiter(const std::string& name);
 

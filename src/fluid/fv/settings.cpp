@@ -10,62 +10,74 @@
 
 namespace bfsi::fluid::fv {
 
+const io::EnumRegistry<TimeScheme>& time_schemes() {
+  static const io::EnumRegistry<TimeScheme> registry(
+      "time scheme", {{TimeScheme::explicit_rk3, "rk3", "explicit SSP-RK3"},
+                      {TimeScheme::implicit, "implicit", "backward Euler in pseudo time (steady)"},
+                      {TimeScheme::bdf2, "bdf2", "dual time stepping (the pseudo-time steps use linear_solver)"}});
+  return registry;
+}
+
 std::string to_string(TimeScheme scheme) {
-  switch (scheme) {
-    case TimeScheme::explicit_rk3:
-      return "rk3";
-    case TimeScheme::implicit:
-      return "implicit";
-    case TimeScheme::bdf2:
-      return "bdf2";
-  }
-  return "unknown";
+  return time_schemes().name(scheme);
 }
 
 TimeScheme parse_time_scheme(const std::string& name) {
-  for (TimeScheme s : {TimeScheme::explicit_rk3, TimeScheme::implicit, TimeScheme::bdf2}) {
-    if (to_string(s) == name) return s;
-  }
-  throw core::InputError(fmt::format("unknown time scheme '{}' (rk3, implicit, bdf2)", name));
+  return time_schemes().parse(name);
+}
+
+const io::EnumRegistry<LinearSolver>& linear_solvers() {
+  static const io::EnumRegistry<LinearSolver> registry(
+      "linear solver",
+      {{LinearSolver::gmres, "gmres", "first-order Jacobian, block ILU(0)"},
+       {LinearSolver::lusgs, "lusgs", "matrix-free LU-SGS"},
+       {LinearSolver::newton_krylov, "newton_krylov",
+        "Jacobian-free products of the second-order residual, preconditioned by the first-order ILU(0)"}});
+  return registry;
 }
 
 std::string to_string(LinearSolver solver) {
-  switch (solver) {
-    case LinearSolver::lusgs:
-      return "lusgs";
-    case LinearSolver::gmres:
-      return "gmres";
-    case LinearSolver::newton_krylov:
-      return "newton_krylov";
-  }
-  return "gmres";
+  return linear_solvers().name(solver);
 }
 
 LinearSolver parse_linear_solver(const std::string& name) {
-  if (name == "lusgs") return LinearSolver::lusgs;
-  if (name == "gmres") return LinearSolver::gmres;
-  if (name == "newton_krylov") return LinearSolver::newton_krylov;
-  throw core::InputError(fmt::format("unknown linear solver '{}' (lusgs, gmres, newton_krylov)", name));
+  return linear_solvers().parse(name);
+}
+
+const io::EnumRegistry<Limiter>& limiters() {
+  static const io::EnumRegistry<Limiter> registry("limiter", {{Limiter::none, "none", "first-order near extrema"},
+                                                              {Limiter::barth_jespersen, "barth_jespersen", ""},
+                                                              {Limiter::venkatakrishnan, "venkatakrishnan", ""}});
+  return registry;
 }
 
 std::string to_string(Limiter limiter) {
-  switch (limiter) {
-    case Limiter::none:
-      return "none";
-    case Limiter::barth_jespersen:
-      return "barth_jespersen";
-    case Limiter::venkatakrishnan:
-      return "venkatakrishnan";
-  }
-  return "unknown";
+  return limiters().name(limiter);
 }
 
 Limiter parse_limiter(const std::string& name) {
-  for (Limiter l : {Limiter::none, Limiter::barth_jespersen, Limiter::venkatakrishnan}) {
-    if (to_string(l) == name) return l;
-  }
-  throw core::InputError(fmt::format("unknown limiter '{}' (none, barth_jespersen, venkatakrishnan)", name));
+  return limiters().parse(name);
 }
+
+const io::EnumRegistry<InflowProfile>& inflow_profiles() {
+  static const io::EnumRegistry<InflowProfile> registry(
+      "inflow profile", {{InflowProfile::uniform, "uniform", ""},
+                         {InflowProfile::parabolic, "parabolic", "u 4 s (1 - s) across profile_bounds (a channel)"}});
+  return registry;
+}
+
+namespace {
+
+enum class ViscosityLaw { sutherland, constant };
+
+const io::EnumRegistry<ViscosityLaw>& viscosity_laws() {
+  static const io::EnumRegistry<ViscosityLaw> registry(
+      "viscosity law", {{ViscosityLaw::sutherland, "sutherland", "mu(T) by Sutherland's law"},
+                        {ViscosityLaw::constant, "constant", "mu = mu_ref everywhere"}});
+  return registry;
+}
+
+}  // namespace
 
 Vector3 FreeStream::direction() const {
   const double a = alpha_deg * std::numbers::pi / 180.0, b = beta_deg * std::numbers::pi / 180.0;
@@ -88,7 +100,7 @@ Primitive FreeStream::primitive(const IdealGas& gas) const {
 
 void declare_schema(io::Schema& schema) {
   schema.section("fluid.fv", "Finite-volume compressible flow solver (Euler / laminar Navier-Stokes).");
-  schema.add_string("fluid.fv.flux", "roe").choices({"roe", "hllc", "ausm_up", "rusanov"}).doc("Convective flux");
+  schema.add_string("fluid.fv.flux", to_string(FluxScheme::roe)).choices(flux_schemes()).doc("Convective flux");
   schema.add_real("fluid.fv.entropy_fix", 0.1)
       .range(0.0, 1.0)
       .unit("-")
@@ -104,8 +116,8 @@ void declare_schema(io::Schema& schema) {
       .unit("-")
       .doc("AUSM+-up: reference Mach number of the low-speed scaling (about the free-stream Mach)");
   schema.add_integer("fluid.fv.order", 2).range(1, 2).doc("Spatial order: 1 or 2 (MUSCL, least-squares gradients)");
-  schema.add_string("fluid.fv.limiter", "venkatakrishnan")
-      .choices({"none", "barth_jespersen", "venkatakrishnan"})
+  schema.add_string("fluid.fv.limiter", to_string(Limiter::venkatakrishnan))
+      .choices(limiters())
       .doc("Slope limiter of the reconstruction");
   schema.add_real("fluid.fv.venkatakrishnan_k", 5.0).positive().unit("-").doc("Venkatakrishnan's constant K");
   schema.add_bool("fluid.fv.low_mach_fix", false)
@@ -114,12 +126,9 @@ void declare_schema(io::Schema& schema) {
   schema.add_integer("fluid.fv.threads", 0).range(0, 1024).doc("OpenMP threads; 0: the default");
 
   schema.section("fluid.fv.turbulence", "RANS turbulence model (steady implicit and dual-time bdf2 runs; docs/fv.md).");
-  schema.add_string("fluid.fv.turbulence.model", "none")
-      .choices(turbulence_model_names())
-      .doc(
-          "none: laminar; sst: Menter k-omega SST (2003), integrated to the wall (first cell at y+ ~ 1); "
-          "k_epsilon: standard k-epsilon (Launder-Spalding 1974) with standard wall functions (first cell "
-          "centre at y+ ~ 30-100)");
+  schema.add_string("fluid.fv.turbulence.model", to_string(TurbulenceModel::none))
+      .choices(turbulence_models())
+      .doc("Turbulence model");
   schema.add_real("fluid.fv.turbulence.intensity", 0.001)
       .range(1e-8, 1.0)
       .unit("-")
@@ -142,9 +151,9 @@ void declare_schema(io::Schema& schema) {
   schema.add_real("fluid.fv.gas.mu_ref", 1.716e-5).non_negative().unit("Pa s").doc("Sutherland: viscosity at t_ref");
   schema.add_real("fluid.fv.gas.t_ref", 273.15).positive().unit("K").doc("Sutherland: reference temperature");
   schema.add_real("fluid.fv.gas.sutherland", 110.4).non_negative().unit("K").doc("Sutherland's constant S");
-  schema.add_string("fluid.fv.gas.viscosity_law", "sutherland")
-      .choices({"sutherland", "constant"})
-      .doc("sutherland: mu(T) by Sutherland's law; constant: mu = mu_ref everywhere");
+  schema.add_string("fluid.fv.gas.viscosity_law", viscosity_laws().name(ViscosityLaw::sutherland))
+      .choices(viscosity_laws())
+      .doc("Viscosity law");
 
   schema.section("fluid.fv.preconditioning",
                  "Low-Mach preconditioning of the pseudo-time derivative (Weiss-Smith; implicit and dual-time runs).");
@@ -173,11 +182,9 @@ void declare_schema(io::Schema& schema) {
       .doc("Centre of the far-field point vortex (about the quarter chord)");
 
   schema.section("fluid.fv.time", "Time integration and convergence.");
-  schema.add_string("fluid.fv.time.scheme", "implicit")
-      .choices({"rk3", "implicit", "bdf2"})
-      .doc(
-          "rk3: explicit SSP-RK3; implicit: backward Euler in pseudo time (steady); bdf2: dual time stepping (the "
-          "pseudo-time steps use linear_solver)");
+  schema.add_string("fluid.fv.time.scheme", to_string(TimeScheme::implicit))
+      .choices(time_schemes())
+      .doc("Time integration");
   schema.add_real("fluid.fv.time.cfl", 5.0).positive().unit("-").doc("CFL number (start of the ramp if implicit)");
   schema.add_real("fluid.fv.time.cfl_max", 1000.0).positive().unit("-").doc("Implicit: largest CFL number");
   schema.add_real("fluid.fv.time.cfl_growth", 1.2).range(1.0, 10.0).unit("-").doc("Implicit: CFL factor per iteration");
@@ -197,11 +204,9 @@ void declare_schema(io::Schema& schema) {
   schema.add_integer("fluid.fv.time.coefficient_window", 20)
       .range(2, 100000)
       .doc("Steady: iterations over which coefficient_tolerance is checked");
-  schema.add_string("fluid.fv.time.linear_solver", "gmres")
-      .choices({"gmres", "lusgs", "newton_krylov"})
-      .doc(
-          "Implicit steps: gmres (first-order Jacobian, block ILU(0)), lusgs (matrix-free LU-SGS) or newton_krylov "
-          "(Jacobian-free products of the second-order residual, preconditioned by the first-order ILU(0))");
+  schema.add_string("fluid.fv.time.linear_solver", to_string(LinearSolver::gmres))
+      .choices(linear_solvers())
+      .doc("Linear solver of the implicit steps");
   schema.add_integer("fluid.fv.time.krylov_iterations", 30).range(1, 1000).doc("gmres: most iterations per step");
   schema.add_real("fluid.fv.time.krylov_tolerance", 0.05)
       .range(1e-12, 1.0)
@@ -257,10 +262,7 @@ void declare_schema(io::Schema& schema) {
 
   io::Schema boundary;
   boundary.add_string("patch", "").required().doc("Mesh patch name");
-  boundary.add_string("type", "farfield")
-      .choices({"farfield", "inflow_total", "inflow_velocity", "outflow_pressure", "slip_wall", "symmetry",
-                "wall_adiabatic", "wall_isothermal", "dirichlet"})
-      .doc("Boundary condition");
+  boundary.add_string("type", to_string(BoundaryType::farfield)).choices(boundary_types()).doc("Boundary condition");
   boundary.add_real("pressure", 0.0)
       .non_negative()
       .unit("Pa")
@@ -279,9 +281,9 @@ void declare_schema(io::Schema& schema) {
       .doc(
           "No-slip walls: wall velocity; inflow_velocity: the inflow velocity (its peak for a parabolic profile; zero: "
           "the free stream's)");
-  boundary.add_string("profile", "uniform")
-      .choices({"uniform", "parabolic"})
-      .doc("inflow_velocity: uniform, or parabolic u 4 s (1 - s) across profile_bounds (a channel inflow)");
+  boundary.add_string("profile", inflow_profiles().name(InflowProfile::uniform))
+      .choices(inflow_profiles())
+      .doc("inflow_velocity: the velocity profile");
   boundary.add_integer("profile_axis", 1)
       .range(0, 2)
       .doc("inflow_velocity, parabolic: coordinate across the inlet (0 x, 1 y, 2 z)");
@@ -294,7 +296,7 @@ void declare_schema(io::Schema& schema) {
 
 Settings settings_from_case(const io::Case& config) {
   Settings s;
-  s.flux = parse_flux_scheme(config.string("fluid.fv.flux"));
+  s.flux = flux_schemes().parse(config, "fluid.fv.flux");
   s.flux_options.entropy_fix = config.real("fluid.fv.entropy_fix");
   s.flux_options.entropy_fix_linear = config.real("fluid.fv.entropy_fix_linear");
   s.flux_options.mach_ref = config.real("fluid.fv.mach_ref");
@@ -304,7 +306,7 @@ Settings settings_from_case(const io::Case& config) {
   s.venkatakrishnan_k = config.real("fluid.fv.venkatakrishnan_k");
   s.viscous = config.boolean("fluid.fv.viscous");
   s.threads = static_cast<int>(config.integer("fluid.fv.threads"));
-  s.turbulence.model = parse_turbulence_model(config.string("fluid.fv.turbulence.model"));
+  s.turbulence.model = turbulence_models().parse(config, "fluid.fv.turbulence.model");
   s.turbulence.intensity = config.real("fluid.fv.turbulence.intensity");
   s.turbulence.viscosity_ratio = config.real("fluid.fv.turbulence.viscosity_ratio");
   s.turbulence.prandtl = config.real("fluid.fv.turbulence.prandtl");
@@ -315,7 +317,7 @@ Settings settings_from_case(const io::Case& config) {
   s.gas.mu_ref = config.real("fluid.fv.gas.mu_ref");
   s.gas.t_ref = config.real("fluid.fv.gas.t_ref");
   s.gas.sutherland = config.real("fluid.fv.gas.sutherland");
-  s.gas.constant_viscosity = config.string("fluid.fv.gas.viscosity_law") == "constant";
+  s.gas.constant_viscosity = viscosity_laws().parse(config, "fluid.fv.gas.viscosity_law") == ViscosityLaw::constant;
   s.preconditioning.enabled = config.boolean("fluid.fv.preconditioning.enabled");
   s.preconditioning.cutoff = config.real("fluid.fv.preconditioning.cutoff");
   s.preconditioning.unsteady_length = config.real("fluid.fv.preconditioning.unsteady_length");
@@ -324,7 +326,7 @@ Settings settings_from_case(const io::Case& config) {
   s.freestream.beta_deg = config.real("fluid.fv.freestream.beta");
   s.freestream.pressure = config.real("fluid.fv.freestream.pressure");
   s.freestream.temperature = config.real("fluid.fv.freestream.temperature");
-  s.scheme = parse_time_scheme(config.string("fluid.fv.time.scheme"));
+  s.scheme = time_schemes().parse(config, "fluid.fv.time.scheme");
   s.cfl = config.real("fluid.fv.time.cfl");
   s.cfl_max = config.real("fluid.fv.time.cfl_max");
   s.cfl_growth = config.real("fluid.fv.time.cfl_growth");
@@ -333,7 +335,7 @@ Settings settings_from_case(const io::Case& config) {
   s.tolerance = config.real("fluid.fv.time.tolerance");
   s.coefficient_tolerance = config.real("fluid.fv.time.coefficient_tolerance");
   s.coefficient_window = static_cast<int>(config.integer("fluid.fv.time.coefficient_window"));
-  s.linear_solver = parse_linear_solver(config.string("fluid.fv.time.linear_solver"));
+  s.linear_solver = linear_solvers().parse(config, "fluid.fv.time.linear_solver");
   s.krylov_iterations = static_cast<int>(config.integer("fluid.fv.time.krylov_iterations"));
   s.krylov_tolerance = config.real("fluid.fv.time.krylov_tolerance");
   s.time_step = config.real("fluid.fv.time.time_step");
@@ -392,14 +394,14 @@ Settings settings_from_case(const io::Case& config) {
   for (const io::Case& table : config.tables("fluid.fv.boundary")) {
     BoundarySpec b;
     b.patch = table.string("patch");
-    b.type = parse_boundary_type(table.string("type"));
+    b.type = boundary_types().parse(table, "type");
     b.pressure = table.real("pressure");
     b.temperature = table.real("temperature");
     const auto& d = table.reals("direction");
     b.direction = Vector3(d[0], d[1], d[2]);
     const auto& v = table.reals("velocity");
     b.wall_velocity = Vector3(v[0], v[1], v[2]);
-    b.profile = table.string("profile");
+    b.profile = inflow_profiles().parse(table, "profile");
     b.profile_axis = static_cast<int>(table.integer("profile_axis"));
     const auto& bounds = table.reals("profile_bounds");
     b.profile_low = bounds[0];
@@ -408,7 +410,7 @@ Settings settings_from_case(const io::Case& config) {
       b.wall_velocity = s.freestream.primitive(s.gas).segment<3>(1);
     }
     if (b.type == BoundaryType::inflow_velocity && b.temperature <= 0.0) b.temperature = s.freestream.temperature;
-    if (b.profile == "parabolic" && !(b.profile_high > b.profile_low)) {
+    if (b.profile == InflowProfile::parabolic && !(b.profile_high > b.profile_low)) {
       throw core::InputError(table.describe("profile_bounds", "needs two rising values, the walls across the inlet"));
     }
     if (b.type == BoundaryType::outflow_pressure && b.pressure <= 0.0) b.pressure = s.freestream.pressure;

@@ -19,6 +19,8 @@ enum class TimeScheme {
   implicit,      ///< backward Euler in pseudo-time with LU-SGS (steady runs)
   bdf2,          ///< dual time stepping: BDF2 in physical time, implicit LU-SGS in pseudo-time
 };
+/// The spellings of the time schemes (fluid.fv.time.scheme).
+const io::EnumRegistry<TimeScheme>& time_schemes();
 std::string to_string(TimeScheme scheme);
 TimeScheme parse_time_scheme(const std::string& name);
 
@@ -29,7 +31,13 @@ enum class LinearSolver {
   newton_krylov,  ///< Jacobian-free Newton-Krylov: GMRES on the exact (second-order) residual's
                   ///< directional derivative, preconditioned with the block ILU(0) of the first-order Jacobian
 };
+/// The spellings of the linear solvers (fluid.fv.time.linear_solver).
+const io::EnumRegistry<LinearSolver>& linear_solvers();
 std::string to_string(LinearSolver solver);
+
+/// The velocity profile of an inflow_velocity boundary.
+enum class InflowProfile { uniform, parabolic };
+const io::EnumRegistry<InflowProfile>& inflow_profiles();
 LinearSolver parse_linear_solver(const std::string& name);
 
 /// Free-stream state from Mach number, angles, static pressure and temperature. The velocity is
@@ -55,8 +63,8 @@ struct BoundarySpec {
   double temperature = 0.0;                 ///< inflow: total temperature; isothermal wall: wall temperature (K)
   Vector3 direction = Vector3::UnitX();     ///< inflow direction
   Vector3 wall_velocity = Vector3::Zero();  ///< no-slip walls: wall velocity; inflow_velocity: (peak) velocity
-  /// inflow_velocity: "uniform", or "parabolic" (u 4 s (1 - s), s from profile_bounds along profile_axis).
-  std::string profile = "uniform";
+  /// inflow_velocity: uniform, or parabolic (u 4 s (1 - s), s from profile_bounds along profile_axis).
+  InflowProfile profile = InflowProfile::uniform;
   int profile_axis = 1;
   double profile_low = 0.0, profile_high = 1.0;
 };

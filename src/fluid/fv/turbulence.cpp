@@ -7,34 +7,23 @@
 
 namespace bfsi::fluid::fv {
 
-std::string to_string(TurbulenceModel model) {
-  switch (model) {
-    case TurbulenceModel::none:
-      return "none";
-    case TurbulenceModel::sst:
-      return "sst";
-    case TurbulenceModel::k_epsilon:
-      return "k_epsilon";
-  }
-  return "none";
+const io::EnumRegistry<TurbulenceModel>& turbulence_models() {
+  static const io::EnumRegistry<TurbulenceModel> registry(
+      "turbulence model",
+      {{TurbulenceModel::none, "none", "laminar"},
+       {TurbulenceModel::sst, "sst", "Menter k-omega SST (2003), integrated to the wall (first cell at y+ ~ 1)"},
+       {TurbulenceModel::k_epsilon, "k_epsilon",
+        "standard k-epsilon (Launder-Spalding 1974) with standard wall functions (first cell centre at y+ ~ "
+        "30-100)"}});
+  return registry;
 }
 
-namespace {
-constexpr TurbulenceModel kModels[] = {TurbulenceModel::none, TurbulenceModel::sst, TurbulenceModel::k_epsilon};
-}  // namespace
-
-std::vector<std::string> turbulence_model_names() {
-  std::vector<std::string> names;
-  for (const TurbulenceModel m : kModels) names.push_back(to_string(m));
-  return names;
+std::string to_string(TurbulenceModel model) {
+  return turbulence_models().name(model);
 }
 
 TurbulenceModel parse_turbulence_model(const std::string& name) {
-  for (const TurbulenceModel m : kModels) {
-    if (to_string(m) == name) return m;
-  }
-  throw core::InputError(
-      fmt::format("unknown turbulence model '{}' ({})", name, fmt::join(turbulence_model_names(), ", ")));
+  return turbulence_models().parse(name);
 }
 
 }  // namespace bfsi::fluid::fv

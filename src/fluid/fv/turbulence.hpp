@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "io/enum_registry.hpp"
+
 namespace bfsi::fluid::fv {
 
 enum class TurbulenceModel {
@@ -18,10 +20,10 @@ enum class TurbulenceModel {
   sst,        ///< Menter k-omega SST (2003), integrated to the wall (y+ ~ 1)
   k_epsilon,  ///< standard k-epsilon (Launder-Spalding 1974) with standard wall functions (y+ ~ 30-100)
 };
+/// The spellings of the turbulence models (fluid.fv.turbulence.model).
+const io::EnumRegistry<TurbulenceModel>& turbulence_models();
 std::string to_string(TurbulenceModel model);
-/// Every model's name, in declaration order (the case-file choices).
-std::vector<std::string> turbulence_model_names();
-/// Parses one of turbulence_model_names(); throws core::InputError with the list otherwise.
+/// Parses a spelling of turbulence_models(); throws core::InputError with the list otherwise.
 TurbulenceModel parse_turbulence_model(const std::string& name);
 
 /// [fluid.fv.turbulence]
