@@ -187,38 +187,7 @@ void add_design(CLI::App* doe_app, Action& action) {
         io::write_atomic(o->csv, design.to_table().to_csv());
         std::printf("wrote %s\n", o->csv.c_str());
       }
-      if (!o->json.empty()) {
-        nlohmann::json doc;
-        doc["type"] = design.type;
-        doc["n_runs"] = design.n_runs();
-        doc["notes"] = design.notes;
-        doc["factors"] = nlohmann::json::array();
-        for (const auto& f : design.factors)
-          doc["factors"].push_back({{"name", f.name}, {"unit", f.unit}, {"low", f.low}, {"high", f.high}});
-        doc["std_order"] = design.std_order;
-        doc["point_type"] = design.point_type;
-        nlohmann::json coded = nlohmann::json::array(), natural = nlohmann::json::array();
-        for (Eigen::Index i = 0; i < design.coded.rows(); ++i) {
-          std::vector<double> c, v;
-          for (Eigen::Index j = 0; j < design.coded.cols(); ++j) {
-            c.push_back(design.coded(i, j));
-            v.push_back(design.natural(i, j));
-          }
-          coded.push_back(c);
-          natural.push_back(v);
-        }
-        doc["coded"] = coded;
-        doc["natural"] = natural;
-        doc["fraction"] = nullptr;
-        if (design.fraction) {
-          doc["fraction"] = {{"generators", design.fraction->generators},
-                             {"defining_relation", design.fraction->defining_relation},
-                             {"resolution", design.fraction->resolution},
-                             {"aliases", design.fraction->aliases},
-                             {"word_length_pattern", design.fraction->word_length_pattern}};
-        }
-        io::write_json(o->json, doc);
-      }
+      if (!o->json.empty()) io::write_json(o->json, doe::to_json(design));
       return 0;
     };
   });
@@ -448,48 +417,7 @@ void add_optimize(CLI::App* doe_app, Action& action) {
     action = [o] {
       const auto surrogates = load_surrogates(o->in);
       std::vector<doe::Objective> objectives;
-      for (const auto& goal : o->goals) {
-        auto parts = core::split(goal, ':');
-        for (auto& p : parts) p = core::trim(p);
-        doe::Objective obj;
-        std::size_t at = 0;
-        const bool named = !(parts[0] == "min" || parts[0] == "max" || parts[0] == "target" || parts[0] == "minimize" ||
-                             parts[0] == "maximize");
-        const doe::Surrogate* chosen = nullptr;
-        if (named) {
-          for (const auto& s : surrogates) {
-            if (s.response == parts[0]) chosen = &s;
-          }
-          if (!chosen)
-            throw core::InputError(fmt::format("--goal {}: '{}' is not a response (--response)", goal, parts[0]));
-          at = 1;
-        } else {
-          if (surrogates.size() != 1)
-            throw core::InputError(fmt::format("--goal {}: name the response, NAME:{}", goal, goal));
-          chosen = &surrogates.front();
-        }
-        if (at >= parts.size()) throw core::InputError(fmt::format("--goal {}: missing min, max or target", goal));
-        obj.surrogate = *chosen;
-        obj.goal = doe::parse_goal(parts[at++]);
-        if (obj.goal == doe::Goal::target) {
-          if (at >= parts.size())
-            throw core::InputError(fmt::format("--goal {}: target needs a value, target:T", goal));
-          obj.target = parse_real(parts[at++], "--goal " + goal);
-        }
-        if (at < parts.size()) {
-          if (at + 1 >= parts.size()) throw core::InputError(fmt::format("--goal {}: give both LOW and HIGH", goal));
-          obj.low = parse_real(parts[at], "--goal " + goal);
-          obj.high = parse_real(parts[at + 1], "--goal " + goal);
-          if (!(obj.high > obj.low)) throw core::InputError(fmt::format("--goal {}: LOW must be below HIGH", goal));
-          at += 2;
-        }
-        if (at < parts.size()) {
-          obj.weight = parse_real(parts[at++], "--goal " + goal);
-          if (!(obj.weight > 0)) throw core::InputError(fmt::format("--goal {}: the weight must be > 0", goal));
-        }
-        if (at < parts.size()) throw core::InputError(fmt::format("--goal {}: too many fields", goal));
-        objectives.push_back(std::move(obj));
-      }
+      for (const auto& goal : o->goals) objectives.push_back(doe::parse_objective(goal, surrogates));
       const auto& factors = surrogates.front().factors;
       doe::OptimizeOptions options;
       options.starts = o->starts;

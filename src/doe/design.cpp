@@ -12,6 +12,39 @@
 
 namespace bfsi::doe {
 
+nlohmann::json to_json(const Design& design) {
+  nlohmann::json doc;
+  doc["type"] = design.type;
+  doc["n_runs"] = design.n_runs();
+  doc["notes"] = design.notes;
+  doc["factors"] = nlohmann::json::array();
+  for (const auto& f : design.factors)
+    doc["factors"].push_back({{"name", f.name}, {"unit", f.unit}, {"low", f.low}, {"high", f.high}});
+  doc["std_order"] = design.std_order;
+  doc["point_type"] = design.point_type;
+  nlohmann::json coded = nlohmann::json::array(), natural = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < design.coded.rows(); ++i) {
+    std::vector<double> c, v;
+    for (Eigen::Index j = 0; j < design.coded.cols(); ++j) {
+      c.push_back(design.coded(i, j));
+      v.push_back(design.natural(i, j));
+    }
+    coded.push_back(c);
+    natural.push_back(v);
+  }
+  doc["coded"] = coded;
+  doc["natural"] = natural;
+  doc["fraction"] = nullptr;
+  if (design.fraction) {
+    doc["fraction"] = {{"generators", design.fraction->generators},
+                       {"defining_relation", design.fraction->defining_relation},
+                       {"resolution", design.fraction->resolution},
+                       {"aliases", design.fraction->aliases},
+                       {"word_length_pattern", design.fraction->word_length_pattern}};
+  }
+  return doc;
+}
+
 std::vector<std::size_t> seeded_permutation(std::size_t n, std::uint64_t seed) {
   std::vector<std::size_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = i;

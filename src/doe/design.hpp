@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/types.hpp"
 #include "doe/factor.hpp"
 #include "io/files.hpp"
@@ -55,6 +57,11 @@ struct Design {
 Design finish_design(std::string type, std::vector<Factor> factors, const Matrix& coded_base,
                      std::vector<std::string> point_type, const DesignOptions& options,
                      const Matrix* natural_base = nullptr);
+
+/// The design as `bfsi doe design --json` writes it: type, n_runs, notes, factors (name, unit, low, high),
+/// std_order, point_type, the coded and natural runs (arrays of rows) and the fraction (generators,
+/// defining relation, resolution, aliases, word-length pattern; null for a full design).
+nlohmann::json to_json(const Design& design);
 
 /// A permutation of 0..n-1 from a seeded Mersenne twister (the same on every platform).
 std::vector<std::size_t> seeded_permutation(std::size_t n, std::uint64_t seed);

@@ -7,10 +7,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/strings.hpp"
 
 namespace bfsi::doe {
 namespace {
@@ -74,6 +76,61 @@ Goal parse_goal(const std::string& text) {
   if (text == "max" || text == "maximize" || text == "maximise") return Goal::maximize;
   if (text == "target") return Goal::target;
   throw core::InputError(fmt::format("goal '{}': expected min, max or target", text));
+}
+
+namespace {
+
+double goal_number(const std::string& text, const std::string& goal) {
+  const std::string t = core::trim(text);
+  double value = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(value)) {
+    throw core::InputError(fmt::format("--goal {}: '{}' is not a number", goal, text));
+  }
+  return value;
+}
+
+}  // namespace
+
+Objective parse_objective(const std::string& goal, const std::vector<Surrogate>& surrogates) {
+  auto parts = core::split(goal, ':');
+  for (auto& p : parts) p = core::trim(p);
+  Objective obj;
+  std::size_t at = 0;
+  const bool named = !(parts[0] == "min" || parts[0] == "max" || parts[0] == "target" || parts[0] == "minimize" ||
+                       parts[0] == "maximize");
+  const Surrogate* chosen = nullptr;
+  if (named) {
+    for (const auto& s : surrogates) {
+      if (s.response == parts[0]) chosen = &s;
+    }
+    if (!chosen) throw core::InputError(fmt::format("--goal {}: '{}' is not a response (--response)", goal, parts[0]));
+    at = 1;
+  } else {
+    if (surrogates.size() != 1)
+      throw core::InputError(fmt::format("--goal {}: name the response, NAME:{}", goal, goal));
+    chosen = &surrogates.front();
+  }
+  if (at >= parts.size()) throw core::InputError(fmt::format("--goal {}: missing min, max or target", goal));
+  obj.surrogate = *chosen;
+  obj.goal = parse_goal(parts[at++]);
+  if (obj.goal == Goal::target) {
+    if (at >= parts.size()) throw core::InputError(fmt::format("--goal {}: target needs a value, target:T", goal));
+    obj.target = goal_number(parts[at++], goal);
+  }
+  if (at < parts.size()) {
+    if (at + 1 >= parts.size()) throw core::InputError(fmt::format("--goal {}: give both LOW and HIGH", goal));
+    obj.low = goal_number(parts[at], goal);
+    obj.high = goal_number(parts[at + 1], goal);
+    if (!(obj.high > obj.low)) throw core::InputError(fmt::format("--goal {}: LOW must be below HIGH", goal));
+    at += 2;
+  }
+  if (at < parts.size()) {
+    obj.weight = goal_number(parts[at++], goal);
+    if (!(obj.weight > 0)) throw core::InputError(fmt::format("--goal {}: the weight must be > 0", goal));
+  }
+  if (at < parts.size()) throw core::InputError(fmt::format("--goal {}: too many fields", goal));
+  return obj;
 }
 
 double desirability(const Objective& o, double y) {

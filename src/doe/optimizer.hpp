@@ -27,6 +27,12 @@ struct Objective {
   double weight = 1.0;  ///< shape exponent of the desirability ramp
 };
 
+/// One objective from its command-line form (`bfsi doe optimize --goal`): "min", "max" or "target:T" for the
+/// only response of `surrogates`, or per response "NAME:min[:LOW:HIGH[:WEIGHT]]",
+/// "NAME:max[:LOW:HIGH[:WEIGHT]]", "NAME:target:T[:LOW:HIGH[:WEIGHT]]" (LOW, HIGH: the desirability range;
+/// WEIGHT > 0: its shape exponent). Throws core::InputError naming the goal and the reason.
+Objective parse_objective(const std::string& goal, const std::vector<Surrogate>& surrogates);
+
 /// Derringer & Suich (1980) desirability of a response value, in [0, 1].
 double desirability(const Objective& objective, double y);
 

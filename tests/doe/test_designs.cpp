@@ -363,5 +363,29 @@ TEST(Factors, ParseSpecsAndCoding) {
   EXPECT_EQ(parse_factors({"A,B,C"}).size(), 3u);
 }
 
+TEST(DesignJson, HoldsTheRunsTheFactorsAndTheFraction) {
+  DesignSpec spec;
+  spec.factors = unit_factors(4);
+  spec.fraction = 1;
+  spec.type = "fractional_factorial";
+  const Design d = build_design(spec);
+  const nlohmann::json doc = to_json(d);
+  EXPECT_EQ(doc["type"], d.type);
+  EXPECT_EQ(doc["n_runs"], d.n_runs());
+  ASSERT_EQ(doc["factors"].size(), 4u);
+  EXPECT_EQ(doc["factors"][0]["name"], d.factors[0].name);
+  ASSERT_EQ(doc["coded"].size(), d.n_runs());
+  for (std::size_t i = 0; i < d.n_runs(); ++i) {
+    for (std::size_t j = 0; j < 4; ++j) {
+      EXPECT_EQ(doc["coded"][i][j].get<double>(), d.coded(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)));
+      EXPECT_EQ(doc["natural"][i][j].get<double>(),
+                d.natural(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)));
+    }
+  }
+  ASSERT_TRUE(d.fraction.has_value());
+  EXPECT_EQ(doc["fraction"]["resolution"], d.fraction->resolution);
+  EXPECT_EQ(doc["fraction"]["generators"], d.fraction->generators);
+}
+
 }  // namespace
 }  // namespace bfsi::doe

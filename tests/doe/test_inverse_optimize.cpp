@@ -144,3 +144,44 @@ TEST(Predict, IntervalsFollowTheFormulas) {
 
 }  // namespace
 }  // namespace bfsi::doe
+
+namespace bfsi::doe {
+
+TEST(GoalGrammar, ParsesEveryFormAndNamesTheGoalInItsErrors) {
+  Surrogate y;
+  y.response = "y";
+  Surrogate z;
+  z.response = "z";
+  const Objective min = parse_objective("min", {y});
+  EXPECT_EQ(min.goal, Goal::minimize);
+  EXPECT_EQ(min.surrogate.response, "y");
+  const Objective target = parse_objective("z : target : 2.5 : 1 : 4 : 2", {y, z});
+  EXPECT_EQ(target.surrogate.response, "z");
+  EXPECT_EQ(target.goal, Goal::target);
+  EXPECT_EQ(target.target, 2.5);
+  EXPECT_EQ(target.low, 1.0);
+  EXPECT_EQ(target.high, 4.0);
+  EXPECT_EQ(target.weight, 2.0);
+  const Objective max = parse_objective("y:max:0:1", {y, z});
+  EXPECT_EQ(max.goal, Goal::maximize);
+  EXPECT_EQ(max.weight, 1.0);
+  auto error = [&](const std::string& goal) {
+    try {
+      parse_objective(goal, {y, z});
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(error("min").find("name the response"), std::string::npos);
+  EXPECT_NE(error("w:min").find("'w' is not a response"), std::string::npos);
+  EXPECT_NE(error("y").find("missing min, max or target"), std::string::npos);
+  EXPECT_NE(error("y:target").find("target needs a value"), std::string::npos);
+  EXPECT_NE(error("y:min:1").find("give both LOW and HIGH"), std::string::npos);
+  EXPECT_NE(error("y:min:2:1").find("LOW must be below HIGH"), std::string::npos);
+  EXPECT_NE(error("y:min:0:1:0").find("the weight must be > 0"), std::string::npos);
+  EXPECT_NE(error("y:min:0:1:1:5").find("too many fields"), std::string::npos);
+  EXPECT_NE(error("y:target:abc").find("--goal y:target:abc: 'abc' is not a number"), std::string::npos);
+}
+
+}  // namespace bfsi::doe
