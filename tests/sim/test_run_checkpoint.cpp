@@ -17,7 +17,7 @@ namespace {
 /// A checkpoint header (as RunCheckpoints::write writes it) for the fingerprint `case_text`.
 std::filesystem::path write_checkpoint(const std::string& case_text, const std::string& name) {
   const auto file = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(getpid()) + ".bin");
-  io::CheckpointWriter out(file, "bfsi-run-ckpt-1");
+  io::CheckpointWriter out(file, "bfsi-run-ckpt-2");
   out.tag("case");
   out.text(case_text);
   out.text("");
