@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -26,16 +25,6 @@ namespace bfsi::cli {
 namespace {
 
 using doe::cell;
-
-double parse_real(const std::string& text, const std::string& what) {
-  const std::string t = core::trim(text);
-  double value = 0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(value)) {
-    throw core::InputError(fmt::format("{}: '{}' is not a number", what, text));
-  }
-  return value;
-}
 
 std::vector<doe::Factor> gather_factors(const std::vector<std::string>& specs, const std::string& file) {
   std::vector<doe::Factor> factors;
@@ -348,7 +337,7 @@ void add_solve(CLI::App* doe_app, Action& action) {
         const auto parts = core::split(o->range, ':');
         if (parts.size() != 2) throw core::InputError(fmt::format("--range '{}': expected LOW:HIGH", o->range));
         const doe::Factor& f = s.factors[j];
-        const double a = parse_real(parts[0], "--range"), b = parse_real(parts[1], "--range");
+        const double a = core::parse_finite(parts[0], "--range"), b = core::parse_finite(parts[1], "--range");
         if (f.coding == doe::Coding::log && !(a > 0 && b > 0))
           throw core::InputError("--range of a log-coded factor must be > 0");
         lo = std::min(f.to_coded(a), f.to_coded(b));

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <numeric>
 
+#include "core/error.hpp"
+
 namespace bfsi::core {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -68,6 +70,16 @@ std::string trim(std::string_view text) {
   while (!text.empty() && is_space(text.front())) text.remove_prefix(1);
   while (!text.empty() && is_space(text.back())) text.remove_suffix(1);
   return std::string(text);
+}
+
+double parse_finite(std::string_view text, std::string_view what) {
+  const std::string t = trim(text);
+  double value = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(value)) {
+    throw InputError(std::string(what) + ": '" + std::string(text) + "' is not a number");
+  }
+  return value;
 }
 
 std::string format_number(double value) {

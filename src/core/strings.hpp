@@ -24,6 +24,9 @@ std::vector<std::string> split(std::string_view text, char separator);
 /// Removes leading and trailing white space.
 std::string trim(std::string_view text);
 
+/// The finite number `text` (trimmed); throws core::InputError "WHAT: 'TEXT' is not a number" otherwise.
+double parse_finite(std::string_view text, std::string_view what);
+
 /// Formats a double with the shortest representation that reads back exactly.
 std::string format_number(double value);
 

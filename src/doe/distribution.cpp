@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -38,12 +37,7 @@ Truncation truncation_of(const Distribution& d) {
 }
 
 double number(const std::string& text, const std::string& spec) {
-  const std::string t = core::trim(text);
-  double value = 0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(value))
-    throw core::InputError(fmt::format("distribution '{}': '{}' is not a number", spec, text));
-  return value;
+  return core::parse_finite(text, "distribution '" + spec + "'");
 }
 
 }  // namespace

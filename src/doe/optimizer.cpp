@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -78,20 +77,6 @@ Goal parse_goal(const std::string& text) {
   throw core::InputError(fmt::format("goal '{}': expected min, max or target", text));
 }
 
-namespace {
-
-double goal_number(const std::string& text, const std::string& goal) {
-  const std::string t = core::trim(text);
-  double value = 0;
-  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
-  if (t.empty() || ec != std::errc() || end != t.data() + t.size() || !std::isfinite(value)) {
-    throw core::InputError(fmt::format("--goal {}: '{}' is not a number", goal, text));
-  }
-  return value;
-}
-
-}  // namespace
-
 Objective parse_objective(const std::string& goal, const std::vector<Surrogate>& surrogates) {
   auto parts = core::split(goal, ':');
   for (auto& p : parts) p = core::trim(p);
@@ -116,17 +101,17 @@ Objective parse_objective(const std::string& goal, const std::vector<Surrogate>&
   obj.goal = parse_goal(parts[at++]);
   if (obj.goal == Goal::target) {
     if (at >= parts.size()) throw core::InputError(fmt::format("--goal {}: target needs a value, target:T", goal));
-    obj.target = goal_number(parts[at++], goal);
+    obj.target = core::parse_finite(parts[at++], "--goal " + goal);
   }
   if (at < parts.size()) {
     if (at + 1 >= parts.size()) throw core::InputError(fmt::format("--goal {}: give both LOW and HIGH", goal));
-    obj.low = goal_number(parts[at], goal);
-    obj.high = goal_number(parts[at + 1], goal);
+    obj.low = core::parse_finite(parts[at], "--goal " + goal);
+    obj.high = core::parse_finite(parts[at + 1], "--goal " + goal);
     if (!(obj.high > obj.low)) throw core::InputError(fmt::format("--goal {}: LOW must be below HIGH", goal));
     at += 2;
   }
   if (at < parts.size()) {
-    obj.weight = goal_number(parts[at++], goal);
+    obj.weight = core::parse_finite(parts[at++], "--goal " + goal);
     if (!(obj.weight > 0)) throw core::InputError(fmt::format("--goal {}: the weight must be > 0", goal));
   }
   if (at < parts.size()) throw core::InputError(fmt::format("--goal {}: too many fields", goal));
